@@ -8,10 +8,18 @@
      Shallow-water SPH (numerics.md "The model"), the same model as lake_ellipse.xml:
        depth       b_i = sum_j V_j W_ij + sum_j (z_j - z_i) A_j W_ij   (Xia et al. 2013; z up)
        radius      R_i = R0 sqrt(A_i / A0_i), A_i = V_i / b_i, iterated with b, capped at R_cap R0
-       momentum    dv/dt = -g grad(eta) + r(t) k_v |w| w / b - g n^2 |v| v / b^(4/3) + D(v)
+       momentum    dv/dt = -g grad(eta) - beta g P(S) + r(t) k_v |w| w / b - g n^2 |v| v / b^(4/3) + D(v)
        positions   dx/dt = v                            (symplectic Euler, seed eq. 16)
      The walls are mirror images across the box faces (corners get the double image); the
      lattice is cell-centred, so the images continue it and the calibrated areas are uniform.
+     At a wall the free surface of an image is its source's, carried on along the wall-normal
+     surface slope that the normal momentum balance demands (v.n = 0 at the wall, so
+     g d(eta)/dn = tau.n / b): an image at offset d from its source carries
+     eta_source + r(t) k_v |w| (w.d) / (g b_source); without wind that is the plain mirror of
+     numerics.md trap 3. The ordering term P(S) = sum_j A_j b_ij (S_i + S_j - 2) gradW_ij is the
+     force of the potential (1/2) sum_i A_i (S_i - 1)^2 on the kernel sum S_i = sum_j A_j W_ij
+     (docs/validation.md, "Lake model"): the calibrated start has S = 1, so the lake at rest
+     feels none of it, while a disordered neighbourhood is pushed back to order.
      Run: seiche run xml_cases/lake_square_flat.xml [- -set depth=1] [- -set wx=... - -set wy=...] -->
 <case dimension="2">
   <parameters>
@@ -34,6 +42,7 @@
     <parameter name="muscl" doc="1: MUSCL-limited pair jumps, 0: plain jumps">1</parameter>
     <parameter name="b_min" doc="depth floor, m">1e-3</parameter>
     <parameter name="R_cap" doc="largest support radius over its initial value">3</parameter>
+    <parameter name="beta" doc="kernel-sum regularisation coefficient (0: off; at 1 the ellipse on a 25 %-jittered lattice is unstable at rest)">3</parameter>
   </parameters>
   <domain lower="-100, -100" upper="side + 100, side + 100"/>
   <sph kernel="wendland_c2" radius="R" volume="A" pair="i"/>
@@ -52,6 +61,13 @@
     <field name="b_target" doc="still-water depth, m"/>
     <field name="gvx" type="vector" doc="gradient of v.x, 1/s"/>
     <field name="gvy" type="vector" doc="gradient of v.y, 1/s"/>
+    <field name="home_x" doc="x.x of the particle; a wall image carries its source's, so x_j.x - home_x_j is the image's offset from its source (0 for a particle), m"/>
+    <field name="home_y" doc="x.y likewise, m"/>
+    <field name="Mxx" doc="kernel-gradient correction matrix M = sum_j A_j gradW_ij (x) (x_j - x_i), xx"/>
+    <field name="Mxy" doc="M, xy"/>
+    <field name="Myx" doc="M, yx"/>
+    <field name="Myy" doc="M, yy"/>
+    <field name="ge" type="vector" doc="uncorrected free-surface gradient sum_j A_j (eta_j - eta_i) gradW_ij, images with their wall-normal extrapolation"/>
   </fields>
   <particles name="water" spacing="dx">
     <box lower="0, 0" upper="side, side"/>
@@ -63,6 +79,8 @@
     <initial field="V">b*A</initial>
     <initial field="R0">2*hdx*dx</initial>
     <initial field="R">R0</initial>
+    <initial field="home_x">x.x</initial>
+    <initial field="home_y">x.y</initial>
   </particles>
   <boundaries>
     <wall> <box lower="0, 0" upper="side, side"/> </wall>
@@ -84,29 +102,47 @@
   <equations>
     <!-- The bed under each particle where it is now (the particles move over the bed). -->
     <group name="bed">
+      <equation field="home_x">x.x</equation>
+      <equation field="home_y">x.y</equation>
       <equation field="z">-depth</equation>
     </group>
     <!-- Depth by summation with the bed correction, and R = R0 sqrt(A/A0) under a cap, iterated
          together (seed eqs 9-10). -->
     <group name="depth" max_iterations="3">
       <equation field="R_old">R</equation>
-      <equation field="b">max(sum(V_j*W(R_i)) + sum((z_j - z_i)*A_j*W(R_i)), b_min)</equation>
+      <equation field="b">max(sum(V_j*W(R_i)) + sum((z_j - z_i + min(t/ramp, 1)*k_v*wind_speed*((x_j.x - home_x_j)*wx + (x_j.y - home_y_j)*wy)/(g*b_j))*A_j*W(R_i)), b_min)</equation>
       <equation field="A">V/b</equation>
       <equation field="R">min(R0*sqrt(A/A0), R_cap*R0)</equation>
       <until><![CDATA[ max_all(abs(R - R_old)/R) < 1e-4 ]]></until>
     </group>
+    <!-- The free-surface gradient, kernel-gradient corrected (Bonet & Lok 1999) and written out
+         so that a wall image j can carry its source's eta on along the wall-normal slope
+         r(t) k_v |w| (w . d_j) / (g b_j), d_j = x_j - home_j its offset from its source. -->
     <group name="slopes">
       <equation field="eta">b + z</equation>
+      <equation field="S">sum(A_j*W(R_i))</equation>
+      <equation field="Mxx">-sum(A_j*gradW(R_i).x*r_ij.x)</equation>
+      <equation field="Mxy">-sum(A_j*gradW(R_i).x*r_ij.y)</equation>
+      <equation field="Myx">-sum(A_j*gradW(R_i).y*r_ij.x)</equation>
+      <equation field="Myy">-sum(A_j*gradW(R_i).y*r_ij.y)</equation>
+      <equation field="ge"><![CDATA[
+        sum(A_j*(eta_j - eta_i
+                 + min(t/ramp, 1)*k_v*wind_speed*((x_j.x - home_x_j)*wx + (x_j.y - home_y_j)*wy)/(g*b_j))
+            *gradW(R_i))
+      ]]></equation>
       <equation field="gvx">grad(v.x)</equation>
       <equation field="gvy">grad(v.y)</equation>
     </group>
     <!-- Momentum with the friction semi-implicit: v_new = (v + dt F) / (1 + dt g n^2 |v| / b^(4/3)).
+         F: the corrected free-surface gradient M^-1 ge; the kernel-sum regularisation; the wind;
+         the viscosity.
          The viscosity is that of dam_break_1d.xml (alpha c_ij h_ij (V_j / b_ij) mu_ij gradW_ij
          on the MUSCL-reconstructed jump). -->
     <group name="momentum">
       <equation field="v"><![CDATA[
         (v + dt*(
-            -g*grad_corrected(eta)
+            -g*vec(Myy*ge.x - Mxy*ge.y, Mxx*ge.y - Myx*ge.x)/(Mxx*Myy - Mxy*Myx)
+            - beta*g*sum(A_j*0.5*(b_i + b_j)*(S_i + S_j - 2)*gradW(R_i))
             + min(t/ramp, 1)*k_v*wind_speed*vec(wx, wy)/b
             + dissipation*alpha*sum(
                 V_j/(0.5*(b_i + b_j))*0.5*(sqrt(g*b_i) + sqrt(g*b_j))*0.25*(R_i + R_j)

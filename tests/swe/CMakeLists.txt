@@ -40,14 +40,12 @@ seiche_add_test(swe_thacker_test
   LABELS swe)
 add_dependencies(swe_thacker_test seiche)
 
-# The lakes at rest and the flat lake: at a coarse spacing by default, at the cases' own in `long`.
-# Known to fail (docs/validation.md, "Open problem"): a slowly growing particle-scale mode breaks
-# the lake-at-rest gate, so this check runs with the long ones (./test.sh -L long) until it is
-# fixed; its thresholds are the issue's and stay as they are.
+# The lake at rest and the flat lake: at coarse spacings by default (label swe), at the cases' own
+# in `long`.
 seiche_add_test(swe_lake_rest_test
   SOURCES lake_rest_test.cpp lake_measures.cpp
   LIBS seiche_swe_test_run seiche_test_support
-  LABELS long)
+  LABELS swe)
 target_compile_definitions(swe_lake_rest_test PRIVATE SWE_LAKE_COARSE)
 add_dependencies(swe_lake_rest_test seiche)
 seiche_add_test(swe_lake_rest_long_test

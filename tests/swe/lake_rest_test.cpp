@@ -5,9 +5,9 @@
 //   of the particles at least 2 dx from the walls has the slope k_v |w| w / (g b0) within 3 % in
 //   size and 2 degrees in direction (numerics.md "What the lakes must show"), at the default wind
 //   and depth, at depth = 1 m and at two other winds.
-// Built twice: with SWE_LAKE_COARSE (label swe, run by default: the lake at rest at a coarser
-// spacing than its default, so that the suite stays fast) and without it (label long: every test
-// at the cases' defaults).
+// Built twice: with SWE_LAKE_COARSE (label swe, run by default: both lakes at coarser spacings
+// than their defaults, so that the suite stays fast) and without it (label long: every test at
+// the cases' defaults).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,14 +24,18 @@ using namespace seiche;
 
 #ifdef SWE_LAKE_COARSE
 const std::string kEllipseSpacing = "50";       // about 1100 particles
+const std::string kSquareSpacing = "side/30";   // 900 particles
+constexpr double kSquareDx = 2000.0 / 30;
 const std::string kSuffix = "_coarse";
 #define SWE_LAKE_AT_REST_SUITE SweLakeAtRestCoarse
+#define SWE_LAKE_FLAT_SUITE SweLakeFlatCoarse
 #else
 const std::string kEllipseSpacing = "25";       // the case's default, about 4400 particles
 const std::string kSquareSpacing = "side/55";   // the case's default, 3025 particles
 constexpr double kSquareDx = 2000.0 / 55;
 const std::string kSuffix = "";
 #define SWE_LAKE_AT_REST_SUITE SweLakeAtRest
+#define SWE_LAKE_FLAT_SUITE SweLakeFlat
 #endif
 
 TEST(SWE_LAKE_AT_REST_SUITE, SpeedAndSurfaceStayAtRestAtEveryOutputTimeOver25Hours) {
@@ -55,9 +59,6 @@ TEST(SWE_LAKE_AT_REST_SUITE, SpeedAndSurfaceStayAtRestAtEveryOutputTimeOver25Hou
               kEllipseSpacing.c_str(), worst_speed, worst_deviation);
 }
 
-#ifndef SWE_LAKE_COARSE
-// The flat lake runs only in the long build: it does not meet its figures yet (spurious speeds of
-// 1-3 cm/s after the ramp, docs/validation.md), and the default suite must stay green.
 
 /// k_v of numerics.md (Dean & Dalrymple), computed independently of the case's parameter.
 double wind_coefficient(double speed) {
@@ -99,22 +100,21 @@ void check_flat_lake(double depth, double wind_x, double wind_y, const std::stri
   EXPECT_LT(std::abs(angle_error), 2.0);
 }
 
-TEST(SweLakeFlat, SurfacePlaneBalancesWindStressAtDefaultWindAndDepth) {
+TEST(SWE_LAKE_FLAT_SUITE, SurfacePlaneBalancesWindStressAtDefaultWindAndDepth) {
   check_flat_lake(2.0, -10.0, 10.0, "lake_square_flat_default");
 }
 
-TEST(SweLakeFlat, SurfacePlaneBalancesWindStressAtOneMetreDepth) {
+TEST(SWE_LAKE_FLAT_SUITE, SurfacePlaneBalancesWindStressAtOneMetreDepth) {
   check_flat_lake(1.0, -10.0, 10.0, "lake_square_flat_depth1");
 }
 
-TEST(SweLakeFlat, SurfacePlaneBalancesWindStressAtAnEasterlyBreeze) {
+TEST(SWE_LAKE_FLAT_SUITE, SurfacePlaneBalancesWindStressAtAnEasterlyBreeze) {
   // 5 m/s from the east, below the 5.6 m/s knee of k_v.
   check_flat_lake(2.0, -5.0, 0.0, "lake_square_flat_breeze");
 }
 
-TEST(SweLakeFlat, SurfacePlaneBalancesWindStressAtAStrongSouthWesterly) {
+TEST(SWE_LAKE_FLAT_SUITE, SurfacePlaneBalancesWindStressAtAStrongSouthWesterly) {
   check_flat_lake(2.0, 12.0, 16.0, "lake_square_flat_strong");
 }
-#endif
 
 }  // namespace
