@@ -6,7 +6,11 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
+#include <string>
 
 namespace seiche {
 namespace {
@@ -38,16 +42,62 @@ Executor::Executor(const plan::Plan& plan, ParticleStore& store, GhostBoundary* 
     store_field_.push_back(field_for(plan.fields[k], static_cast<int>(k), store));
   search_.set_domain(domain_lower, domain_upper);
   search_.set_threads(threads_);
+  // Debugging and measuring knobs (executor.hpp).
+  if (const char* skin = std::getenv("SEICHE_NEIGHBOUR_SKIN"); skin != nullptr && *skin != 0) {
+    char* end = nullptr;
+    const double fraction = std::strtod(skin, &end);
+    if (end != skin && std::isfinite(fraction)) set_neighbour_skin(fraction);
+  }
+  if (const char* stats = std::getenv("SEICHE_NEIGHBOUR_STATS"); stats != nullptr)
+    print_neighbour_stats_ = *stats != 0 && std::string(stats) != "0";
+}
+
+Executor::~Executor() {
+  if (print_neighbour_stats_)
+    std::fprintf(stderr, "neighbour lists: %llu full builds, %llu refinements (skin %g)\n",
+                 static_cast<unsigned long long>(neighbour_builds_),
+                 static_cast<unsigned long long>(neighbour_refinements_), skin_fraction_);
+}
+
+void Executor::set_neighbour_skin(double fraction) {
+  skin_fraction_ = fraction > 0.0 ? fraction : 0.0;
+  search_.set_skin_fraction(skin_fraction_);
+}
+
+bool Executor::refine_neighbours(FieldId radius) {
+  if (!skin_in_use_) return false;
+  const bool with_ghosts = ghosts_ != nullptr && !ghosts_->empty();
+  if (with_ghosts && !ghosts_->follow(store_, radius)) return false;
+  return search_.refine(store_, radius, with_ghosts ? ghosts_->candidate_points() : ImagePoints{});
+}
+
+void Executor::build_neighbours(FieldId radius) {
+  const bool with_ghosts = ghosts_ != nullptr && !ghosts_->empty();
+  skin_in_use_ = skin_fraction_ > 0.0;
+  if (!skin_in_use_) {
+    if (with_ghosts) ghosts_->rebuild(store_, radius);
+    search_.build(store_, radius);
+    return;
+  }
+  const double skin = search_.skin_width(store_, radius);
+  if (with_ghosts) ghosts_->rebuild(store_, radius, 0.0, skin);
+  search_.build_candidates(store_, radius,
+                           with_ghosts ? ghosts_->candidate_points() : ImagePoints{}, skin);
 }
 
 void Executor::ensure_neighbours(int radius_field) {
   if (radius_field < 0 || radius_field >= static_cast<int>(store_field_.size()))
     throw std::logic_error("pair stage without a valid support-radius field");
-  if (neighbours_valid_ && neighbours_radius_field_ == radius_field) return;
+  const bool same_radius = neighbours_radius_field_ == radius_field;
+  if (neighbours_ == NeighbourState::Current && same_radius) return;
   const FieldId radius = store_field_[radius_field];
-  if (ghosts_ != nullptr && !ghosts_->empty()) ghosts_->rebuild(store_, radius);
-  search_.build(store_, radius);
-  neighbours_valid_ = true;
+  if (neighbours_ == NeighbourState::Stale && same_radius && refine_neighbours(radius)) {
+    ++neighbour_refinements_;
+  } else {
+    build_neighbours(radius);
+    ++neighbour_builds_;
+  }
+  neighbours_ = NeighbourState::Current;
   neighbours_radius_field_ = radius_field;
 }
 
@@ -70,8 +120,7 @@ void Executor::run(const plan::Program& program) {
     StageContext context{store_, list, store_field_, scalars_, threads_};
     backend_->run(stage, context);
     for (const plan::Store& written : stage.stores)
-      if (written.field == 0 || written.field == neighbours_radius_field_)
-        neighbours_valid_ = false;
+      if (written.field == 0 || written.field == neighbours_radius_field_) mark_stale();
   }
 }
 
@@ -100,7 +149,7 @@ void Executor::reorder() {
   int radius_field = neighbours_radius_field_;
   if (radius_field < 0) radius_field = first_radius_field();
   search_.sort(store_, radius_field >= 0 ? store_field_[radius_field] : -1);
-  neighbours_valid_ = false;
+  neighbours_ = NeighbourState::Invalid;
 }
 
 int Executor::first_radius_field() const {

@@ -158,28 +158,45 @@ Checkpoint make_checkpoint(const ParticleStore& store, const std::string& case_h
                            const RunClock& clock,
                            std::vector<std::pair<std::string, std::string>> extra) {
   Checkpoint checkpoint;
+  fill_checkpoint(store, case_hash, clock, checkpoint);
+  checkpoint.extra = std::move(extra);
+  return checkpoint;
+}
+
+void fill_checkpoint(const ParticleStore& store, const std::string& case_hash,
+                     const RunClock& clock, Checkpoint& checkpoint) {
+  // assign / resize keep the capacity of every array, so a refill of the same shape allocates
+  // nothing.
   checkpoint.case_hash = case_hash;
   checkpoint.time = clock.time;
   checkpoint.dt = clock.dt;
   checkpoint.step = clock.step;
   checkpoint.output_index = clock.output_index;
   checkpoint.dimension = store.dimension();
+  checkpoint.set_names.resize(store.set_count());
+  checkpoint.set_sizes.resize(store.set_count());
   for (int s = 0; s < store.set_count(); ++s) {
-    checkpoint.set_names.push_back(store.set_name(s));
-    checkpoint.set_sizes.push_back(store.set_end(s) - store.set_begin(s));
+    checkpoint.set_names[s] = store.set_name(s);
+    checkpoint.set_sizes[s] = store.set_end(s) - store.set_begin(s);
   }
   const std::size_t particles = store.real_count();
   checkpoint.ids.assign(store.ids(), store.ids() + particles);
+  checkpoint.field_names.resize(store.field_count());
+  checkpoint.field_components.resize(store.field_count());
+  std::size_t arrays = 0;
+  for (FieldId field = 0; field < store.field_count(); ++field)
+    arrays += static_cast<std::size_t>(store.component_count(field));
+  checkpoint.data.resize(arrays);
+  std::size_t array = 0;
   for (FieldId field = 0; field < store.field_count(); ++field) {
-    checkpoint.field_names.push_back(store.field_name(field));
-    checkpoint.field_components.push_back(store.component_count(field));
+    checkpoint.field_names[field] = store.field_name(field);
+    checkpoint.field_components[field] = store.component_count(field);
     for (int c = 0; c < store.component_count(field); ++c) {
       const double* values = store.component(field, c);
-      checkpoint.data.emplace_back(values, values + particles);
+      checkpoint.data[array++].assign(values, values + particles);
     }
   }
-  checkpoint.extra = std::move(extra);
-  return checkpoint;
+  checkpoint.extra.clear();
 }
 
 void write_checkpoint(const std::string& path, const Checkpoint& checkpoint) {

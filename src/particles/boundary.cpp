@@ -105,8 +105,8 @@ void GhostBoundary::add_wall(const Boundary& boundary) {
   }
 }
 
-void GhostBoundary::add_image(const Image& from, const double linear[3][3],
-                              const double offset[3]) {
+GhostBoundary::Image GhostBoundary::compose(const Image& from, const double linear[3][3],
+                                            const double offset[3]) {
   // The composition (linear, offset) o from: x -> linear (L x + o) + offset.
   Image image;
   image.source = from.source;
@@ -114,7 +114,7 @@ void GhostBoundary::add_image(const Image& from, const double linear[3][3],
   for (int r = 0; r < 3; ++r)
     image.offset[r] = linear[r][0] * from.offset[0] + linear[r][1] * from.offset[1] +
                       linear[r][2] * from.offset[2] + offset[r];
-  images_.push_back(image);
+  return image;
 }
 
 namespace {
@@ -131,103 +131,221 @@ double mapped_coordinate(const double linear[3][3], const double offset[3], int 
 
 }  // namespace
 
-void GhostBoundary::rebuild(ParticleStore& store, FieldId radius_field, double uniform_radius) {
-  store.resize_ghosts(0);
-  images_.clear();
+namespace {
+
+double largest_real_radius(const ParticleStore& store, FieldId radius_field,
+                           double uniform_radius) {
+  if (radius_field < 0) return uniform_radius;
+  const double* radius = store.component(radius_field, 0);
+  double largest = 0.0;
+  for (std::size_t k = 0; k < store.real_count(); ++k) largest = std::max(largest, radius[k]);
+  return largest;
+}
+
+/// Points inside the ellipse scaled by 1 - r / min(a, b) are at least r from the wall (the
+/// scaled ellipse's support function plus r stays below the ellipse's): the ellipse level below
+/// which no closest point is needed for reach r.
+double far_inside_level(double reach, const double* semi_axes) {
+  const double scale = 1.0 - reach / std::min(semi_axes[0], semi_axes[1]);
+  return scale > 0.0 ? scale * scale : 0.0;
+}
+
+}  // namespace
+
+void GhostBoundary::rebuild(ParticleStore& store, FieldId radius_field, double uniform_radius,
+                            double margin) {
+  walk(store, largest_real_radius(store, radius_field, uniform_radius), std::max(margin, 0.0),
+       true);  // cannot fail: every image of reach Rmax is one of reach Rmax + margin
+  built_real_ = store.real_count();
+  place_ghosts(store);
+}
+
+bool GhostBoundary::follow(ParticleStore& store, FieldId radius_field, double uniform_radius) {
+  if (store.real_count() != built_real_) return false;
+  if (!walk(store, largest_real_radius(store, radius_field, uniform_radius), 0.0, false))
+    return false;
+  place_ghosts(store);
+  return true;
+}
+
+bool GhostBoundary::walk(const ParticleStore& store, double largest_radius, double margin,
+                         bool create) {
   const std::size_t real = store.real_count();
-  double largest_radius = uniform_radius;
-  if (radius_field >= 0) {
-    const double* radius = store.component(radius_field, 0);
-    largest_radius = 0.0;
-    for (std::size_t k = 0; k < real; ++k) largest_radius = std::max(largest_radius, radius[k]);
+  const double reach = largest_radius + margin;
+  if (create) {
+    candidates_.clear();
+    is_ghost_.clear();
   }
   const double* x[3] = {nullptr, nullptr, nullptr};
   for (int a = 0; a < dimension_; ++a) x[a] = store.component(store.position(), a);
 
-  // The points each step acts on: the real particles (p < real, identity map) and the images
-  // made so far (p >= real: images_[p - real]).
+  // The points each step acts on: the real particles (p < real, identity map) and the
+  // candidates made so far (p >= real: candidates_[p - real]); a point is a ghost-maker only if
+  // it is real or a ghost itself.
   const auto point_image = [&](std::size_t p) {
-    if (p >= real) return images_[p - real];
+    if (p >= real) return candidates_[p - real].image;
     Image self{static_cast<std::uint32_t>(p), {}, {0, 0, 0}};
     std::copy(&identity[0][0], &identity[0][0] + 9, &self.linear[0][0]);
     return self;
   };
   const auto coordinate_of = [&](std::size_t p, int axis) {
     if (p < real) return x[axis][p];
-    const Image& image = images_[p - real];
+    const Image& image = candidates_[p - real].image;
     double source[3] = {0, 0, 0};
     for (int a = 0; a < dimension_; ++a) source[a] = x[a][image.source];
     return mapped_coordinate(image.linear, image.offset, axis, source, dimension_);
   };
+  const auto makes_ghosts = [&](std::size_t p) { return p < real || is_ghost_[p - real] != 0; };
 
+  // Candidates are visited in the order they were made; `cursor` is the next one.
+  std::size_t cursor = 0;
+  // One decision of the rules for point p and `operation`: `ghost` with reach Rmax,
+  // `candidate` with reach Rmax + margin (creating only). Returns false when a ghost is due
+  // that is not a candidate. `make` gives the image (called when one is made).
+  const auto decide = [&](std::size_t p, int operation, bool ghost, bool candidate,
+                          const auto& make) {
+    bool exists;
+    if (create) {
+      exists = candidate;
+      if (exists) {
+        candidates_.push_back({make(), static_cast<std::uint32_t>(p), operation});
+        is_ghost_.push_back(0);
+      }
+    } else {
+      exists = cursor < candidates_.size() && candidates_[cursor].parent == p &&
+               candidates_[cursor].operation == operation;
+    }
+    if (!exists) return !ghost;
+    is_ghost_[cursor++] = ghost ? 1 : 0;
+    return true;
+  };
+
+  int operation = 0;
   for (int axis : periodic_axes_) {
     const double period = upper_[axis] - lower_[axis];
     double offset_up[3] = {0, 0, 0}, offset_down[3] = {0, 0, 0};
     offset_up[axis] = period;
     offset_down[axis] = -period;
-    const std::size_t existing = real + images_.size();
+    const std::size_t existing = real + cursor;
     for (std::size_t p = 0; p < existing; ++p) {
       const double c = coordinate_of(p, axis);
-      if (c - lower_[axis] < largest_radius) add_image(point_image(p), identity, offset_up);
-      if (upper_[axis] - c < largest_radius) add_image(point_image(p), identity, offset_down);
+      const bool maker = makes_ghosts(p);
+      const double below = c - lower_[axis], above = upper_[axis] - c;
+      if (!decide(p, operation, maker && below < largest_radius, below < reach,
+                  [&] { return compose(point_image(p), identity, offset_up); }))
+        return false;
+      if (!decide(p, operation + 1, maker && above < largest_radius, above < reach,
+                  [&] { return compose(point_image(p), identity, offset_down); }))
+        return false;
     }
+    operation += 2;
   }
   for (std::size_t first = 0; first < planes_.size();) {
     const int axis = planes_[first].axis;
     std::size_t last = first;
     while (last < planes_.size() && planes_[last].axis == axis) ++last;
-    const std::size_t existing = real + images_.size();
+    const std::size_t existing = real + cursor;
     for (std::size_t p = 0; p < existing; ++p) {
       const double c = coordinate_of(p, axis);
+      const bool maker = makes_ghosts(p);
       for (std::size_t k = first; k < last; ++k) {
         const Plane& plane = planes_[k];
         const double inside = (c - plane.position) * plane.inward;
-        if (inside >= 0.0 && inside < largest_radius) {
+        const bool ghost = maker && inside >= 0.0 && inside < largest_radius;
+        const bool candidate = inside >= 0.0 && inside < reach;
+        const auto reflection = [&] {
           double reflect[3][3];
           std::copy(&identity[0][0], &identity[0][0] + 9, &reflect[0][0]);
           reflect[axis][axis] = -1.0;
           double offset[3] = {0, 0, 0};
           offset[axis] = 2.0 * plane.position;
-          add_image(point_image(p), reflect, offset);
-        }
+          return compose(point_image(p), reflect, offset);
+        };
+        if (!decide(p, operation + static_cast<int>(k), ghost, candidate, reflection))
+          return false;
       }
     }
     first = last;
   }
+  operation += static_cast<int>(planes_.size());
   for (const Ellipse& ellipse : ellipses_) {
-    // Points inside the ellipse scaled by 1 - Rmax / min(a, b) are at least Rmax from the wall
-    // (the scaled ellipse's support function plus Rmax stays below the ellipse's), so only the
-    // strip outside it needs the closest point.
-    const double scale =
-        1.0 - largest_radius / std::min(ellipse.semi_axes[0], ellipse.semi_axes[1]);
-    const double far_inside = scale > 0.0 ? scale * scale : 0.0;
+    const double far_for_ghost = far_inside_level(largest_radius, ellipse.semi_axes);
+    const double far_for_candidate = far_inside_level(reach, ellipse.semi_axes);
     for (std::size_t k = 0; k < real; ++k) {
       const double point[2] = {x[0][k], x[1][k]};
-      if (ellipse_level(ellipse, point) < far_inside) continue;
+      const double level = ellipse_level(ellipse, point);
+      const bool listed = !create && cursor < candidates_.size() &&
+                          candidates_[cursor].parent == k &&
+                          candidates_[cursor].operation == operation;
+      // Nothing to decide far inside (for a new candidate, or a ghost), unless a candidate of
+      // this point must be moved.
+      if (level < (create ? far_for_candidate : far_for_ghost) && !listed) continue;
       const auto closest =
           ellipse_geometry::closest_point(ellipse.centre, ellipse.semi_axes, point);
-      if (!(closest.signed_distance <= 0.0 && -closest.signed_distance < largest_radius)) continue;
+      const bool on_inner_side = closest.signed_distance <= 0.0;
+      const bool ghost = level >= far_for_ghost && on_inner_side &&
+                         -closest.signed_distance < largest_radius;
+      const bool candidate = on_inner_side && -closest.signed_distance < reach;
       // Reflection across the tangent line through p: x -> x - 2 ((x - p).n) n,
       // i.e. linear = I - 2 n n^T, offset = 2 (p.n) n.
-      const double* n = closest.normal;
-      const double p_dot_n = closest.point[0] * n[0] + closest.point[1] * n[1];
-      double reflect[3][3];
-      std::copy(&identity[0][0], &identity[0][0] + 9, &reflect[0][0]);
-      double offset[3] = {0, 0, 0};
-      for (int r = 0; r < 2; ++r) {
-        for (int c = 0; c < 2; ++c) reflect[r][c] -= 2.0 * n[r] * n[c];
-        offset[r] = 2.0 * p_dot_n * n[r];
-      }
-      add_image(point_image(k), reflect, offset);
+      const auto reflection = [&] {
+        const double* n = closest.normal;
+        const double p_dot_n = closest.point[0] * n[0] + closest.point[1] * n[1];
+        double reflect[3][3];
+        std::copy(&identity[0][0], &identity[0][0] + 9, &reflect[0][0]);
+        double offset[3] = {0, 0, 0};
+        for (int r = 0; r < 2; ++r) {
+          for (int c = 0; c < 2; ++c) reflect[r][c] -= 2.0 * n[r] * n[c];
+          offset[r] = 2.0 * p_dot_n * n[r];
+        }
+        return compose(point_image(k), reflect, offset);
+      };
+      if (listed) candidates_[cursor].image = reflection();  // the mirror where the source is now
+      if (!decide(k, operation, ghost, candidate, reflection)) return false;
     }
+    ++operation;
   }
+  return cursor == candidates_.size();
+}
 
+void GhostBoundary::place_ghosts(ParticleStore& store) {
+  const std::size_t real = store.real_count(), count = candidates_.size();
+  images_.clear();
+  slots_.assign(count, -1);
+  candidate_sources_.resize(count);
+  for (std::size_t c = 0; c < count; ++c) {
+    candidate_sources_[c] = candidates_[c].image.source;
+    if (!is_ghost_[c]) continue;
+    slots_[c] = static_cast<std::int32_t>(images_.size());
+    images_.push_back(candidates_[c].image);
+  }
   store.resize_ghosts(images_.size());
   std::uint64_t* ids = store.mutable_ids();
   for (std::size_t g = 0; g < images_.size(); ++g) ids[real + g] = ids[images_[g].source];
   std::vector<FieldId> every_field(store.field_count());
   for (FieldId f = 0; f < store.field_count(); ++f) every_field[f] = f;
   refresh(store, every_field);
+
+  const double* x[3] = {nullptr, nullptr, nullptr};
+  for (int a = 0; a < dimension_; ++a) x[a] = store.component(store.position(), a);
+  for (int a = 0; a < 3; ++a) candidate_coordinates_[a].resize(a < dimension_ ? count : 0);
+  for (std::size_t c = 0; c < count; ++c) {
+    const Image& image = candidates_[c].image;
+    double source[3] = {0, 0, 0};
+    for (int a = 0; a < dimension_; ++a) source[a] = x[a][image.source];
+    for (int a = 0; a < dimension_; ++a)
+      candidate_coordinates_[a][c] =
+          mapped_coordinate(image.linear, image.offset, a, source, dimension_);
+  }
+}
+
+ImagePoints GhostBoundary::candidate_points() const {
+  ImagePoints points;
+  points.count = candidates_.size();
+  for (int a = 0; a < dimension_; ++a) points.coordinates[a] = candidate_coordinates_[a].data();
+  points.source = candidate_sources_.data();
+  points.slot = slots_.data();
+  return points;
 }
 
 void GhostBoundary::refresh(ParticleStore& store, const std::vector<FieldId>& fields) const {

@@ -3,13 +3,15 @@
 /// sorted into cells max R wide, positions and radii are gathered in cell order, and each real
 /// particle scans the 3^d cells around its own (in 2D: three contiguous runs of three cells).
 /// Rows are written per thread, sorted by j (insertion sort: the runs arrive nearly sorted once
-/// the store is sorted by cell), then concatenated into the CSR list.
+/// the store is sorted by cell), then concatenated into the CSR list. Candidate lists (the skin)
+/// are built the same way with the reach widened by the skin, and filtered into exact lists.
 #include "seiche/particles/neighbour_search.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
 #include <cstring>
+#include <cmath>
 #include <limits>
 
 namespace seiche {
@@ -45,11 +47,11 @@ void NeighbourSearch::set_domain(const double* lower, const double* upper, const
   has_domain_ = true;
 }
 
-void NeighbourSearch::layout_grid(const ParticleStore& store, std::size_t count,
+void NeighbourSearch::layout_grid(const double* const* coordinates, std::size_t count,
                                   double cell_width) {
   double lower[3] = {0, 0, 0}, upper[3] = {0, 0, 0};
   for (int a = 0; a < dimension_; ++a) {
-    const double* x = store.component(store.position(), a);
+    const double* x = coordinates[a];
     double low = std::numeric_limits<double>::infinity(), high = -low;
     for (std::size_t k = 0; k < count; ++k) {
       low = std::min(low, x[k]);
@@ -81,12 +83,37 @@ double largest(const double* values, std::size_t count) {
   return result;
 }
 
-/// Scans the cells around particle i and appends to `row` every j within support; returns the
+/// The squared distance of `point` to point k of `coordinates`, summed axis by axis in this
+/// order (one definition, so the list build and the candidate filter round alike).
+template <int D, typename Coordinates>
+inline double squared_distance_to(const double* point, const Coordinates& coordinates,
+                                  std::size_t k) {
+  const double dx = point[0] - coordinates[0][k];
+  double squared = dx * dx;
+  if constexpr (D >= 2) {
+    const double dy = point[1] - coordinates[1][k];
+    squared += dy * dy;
+  }
+  if constexpr (D == 3) {
+    const double dz = point[2] - coordinates[2][k];
+    squared += dz * dz;
+  }
+  return squared;
+}
+
+/// The candidate rule: within max(R_i, R_j) + skin. With skin = 0 this is `within_support`
+/// exactly (x + 0 == x), which `build` relies on.
+inline bool within_reach(double squared_distance, double radius_i, double radius_j, double skin) {
+  return within_support(squared_distance, radius_i + skin, radius_j + skin);
+}
+
+/// Scans the cells around particle i and appends to `row` every j within reach; returns the
 /// number appended. `row` must have room for every candidate.
 template <int D>
 std::size_t scan_neighbours(const CellGrid& grid, std::uint32_t cell, const double* point,
                             double radius, const std::vector<double>* coordinates,
-                            const double* radii, const std::uint32_t* sorted, std::uint32_t* row) {
+                            const double* radii, const std::uint32_t* sorted, double skin,
+                            std::uint32_t* row) {
   const int nx = grid.cells_along(0), ny = grid.cells_along(1), nz = grid.cells_along(2);
   const int cx = static_cast<int>(cell % nx);
   const int cy = static_cast<int>((cell / nx) % ny);
@@ -101,18 +128,9 @@ std::size_t scan_neighbours(const CellGrid& grid, std::uint32_t cell, const doub
       const std::size_t base = (static_cast<std::size_t>(z) * ny + y) * nx;
       const std::uint32_t begin = start[base + x0], end = start[base + x1 + 1];
       for (std::uint32_t k = begin; k < end; ++k) {
-        const double dx = point[0] - coordinates[0][k];
-        double squared = dx * dx;
-        if constexpr (D >= 2) {
-          const double dy = point[1] - coordinates[1][k];
-          squared += dy * dy;
-        }
-        if constexpr (D == 3) {
-          const double dz = point[2] - coordinates[2][k];
-          squared += dz * dz;
-        }
+        const double squared = squared_distance_to<D>(point, coordinates, k);
         row[found] = sorted[k];
-        found += within_support(squared, radius, radii[k]) ? 1 : 0;
+        found += within_reach(squared, radius, radii[k], skin) ? 1 : 0;
       }
     }
   }
@@ -140,9 +158,9 @@ std::size_t candidate_bound(const CellGrid& grid, std::uint32_t cell) {
 void NeighbourSearch::sort(ParticleStore& store, FieldId radius_field, double uniform_radius) {
   const std::size_t real = store.real_count();
   const double* radius = radii_of(store, radius_field, uniform_radius, real, uniform_radii_);
-  layout_grid(store, real, largest(radius, real) * (1.0 + cell_margin));
   const double* coordinates[3] = {nullptr, nullptr, nullptr};
   for (int a = 0; a < dimension_; ++a) coordinates[a] = store.component(store.position(), a);
+  layout_grid(coordinates, real, largest(radius, real) * (1.0 + cell_margin));
   std::vector<std::uint32_t> order;
   order.reserve(real);
   for (int s = 0; s < store.set_count(); ++s) {
@@ -150,15 +168,23 @@ void NeighbourSearch::sort(ParticleStore& store, FieldId radius_field, double un
     order.insert(order.end(), grid_.sorted().begin(), grid_.sorted().end());
   }
   store.permute(order);
+  has_candidates_ = false;
 }
 
 void NeighbourSearch::build(const ParticleStore& store, FieldId radius_field,
                             double uniform_radius) {
-  const std::size_t total = store.size(), real = store.real_count();
+  const std::size_t total = store.size();
   const double* radius = radii_of(store, radius_field, uniform_radius, total, uniform_radii_);
-  layout_grid(store, total, largest(radius, total) * (1.0 + cell_margin));
   const double* coordinates[3] = {nullptr, nullptr, nullptr};
   for (int a = 0; a < dimension_; ++a) coordinates[a] = store.component(store.position(), a);
+  build_rows(coordinates, radius, total, store.real_count(), 0.0, list_);
+  has_candidates_ = false;
+}
+
+void NeighbourSearch::build_rows(const double* const* coordinates, const double* radius,
+                                 std::size_t total, std::size_t real, double skin,
+                                 NeighbourList& rows) {
+  layout_grid(coordinates, total, (largest(radius, total) + skin) * (1.0 + cell_margin));
   grid_.sort(coordinates, 0, total);
 
   const int threads = thread_count(threads_);
@@ -175,7 +201,7 @@ void NeighbourSearch::build(const ParticleStore& store, FieldId radius_field,
   const auto scan = dimension_ == 1   ? &scan_neighbours<1>
                     : dimension_ == 2 ? &scan_neighbours<2>
                                       : &scan_neighbours<3>;
-  list_.offsets.assign(real + 1, 0);
+  rows.offsets.assign(real + 1, 0);
   if (thread_rows_.size() < static_cast<std::size_t>(threads)) thread_rows_.resize(threads);
   std::vector<std::size_t> used(threads, 0);
 #pragma omp parallel num_threads(threads)
@@ -195,8 +221,163 @@ void NeighbourSearch::build(const ParticleStore& store, FieldId radius_field,
                                dimension_ == 3 ? coordinates[2][i] : 0.0};
       std::uint32_t* row = buffer.data() + filled;
       const std::size_t found = scan(grid_, cells[i], point, radius[i], sorted_coordinates_,
-                                     sorted_radii_.data(), sorted, row);
+                                     sorted_radii_.data(), sorted, skin, row);
       insertion_sort(row, row + found);
+      rows.offsets[i + 1] = found;
+      filled += found;
+    }
+    used[me] = filled;
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < real; ++i) rows.offsets[i + 1] += rows.offsets[i];
+      rows.neighbours.resize(rows.offsets[real]);
+    }
+    if (used[me] > 0)
+      std::memcpy(rows.neighbours.data() + rows.offsets[begin], buffer.data(),
+                  used[me] * sizeof(std::uint32_t));
+  }
+}
+
+// --- the skin -------------------------------------------------------------------------------
+
+double NeighbourSearch::skin_width(const ParticleStore& store, FieldId radius_field,
+                                   double uniform_radius) const {
+  if (radius_field < 0) return skin_fraction_ * uniform_radius;
+  return skin_fraction_ * largest(store.component(radius_field, 0), store.real_count());
+}
+
+void NeighbourSearch::build_candidates(const ParticleStore& store, FieldId radius_field,
+                                       const ImagePoints& images, double skin,
+                                       double uniform_radius) {
+  const std::size_t real = store.real_count(), total = real + images.count;
+  const double* radius = radii_of(store, radius_field, uniform_radius, real, uniform_radii_);
+  // The points the candidates are built from, kept for refine's displacement test: the real
+  // particles, then the images (each with its source's radius).
+  const double* coordinates[3] = {nullptr, nullptr, nullptr};
+  for (int a = 0; a < dimension_; ++a) {
+    const double* x = store.component(store.position(), a);
+    built_coordinates_[a].assign(x, x + real);
+    built_coordinates_[a].insert(built_coordinates_[a].end(), images.coordinates[a],
+                                 images.coordinates[a] + images.count);
+    coordinates[a] = built_coordinates_[a].data();
+  }
+  built_radii_.assign(radius, radius + real);
+  for (std::size_t c = 0; c < images.count; ++c) built_radii_.push_back(radius[images.source[c]]);
+  build_rows(coordinates, built_radii_.data(), total, real, skin, candidates_);
+  skin_ = skin;
+  built_largest_radius_ = largest(built_radii_.data(), total);
+  built_real_ = real;
+  built_images_ = images.count;
+  has_candidates_ = true;
+  filter_candidates(store, radii_of(store, radius_field, uniform_radius, store.size(),
+                                    uniform_radii_),
+                    images);
+}
+
+bool NeighbourSearch::refine(const ParticleStore& store, FieldId radius_field,
+                             const ImagePoints& images, double uniform_radius) {
+  const std::size_t real = store.real_count();
+  if (!has_candidates_ || real != built_real_ || images.count != built_images_) return false;
+  const double* radius =
+      radii_of(store, radius_field, uniform_radius, store.size(), uniform_radii_);
+  const int d = dimension_;
+  const double* x[3] = {nullptr, nullptr, nullptr};
+  for (int a = 0; a < d; ++a) x[a] = store.component(store.position(), a);
+  const auto displacement_squared = [&](const double* const* now, std::size_t k,
+                                        std::size_t built) {
+    double squared = 0.0;
+    for (int a = 0; a < d; ++a) {
+      const double delta = now[a][k] - built_coordinates_[a][built];
+      squared += delta * delta;
+    }
+    return squared;
+  };
+  // Maxima are exact and order-free, so the test is the same for any thread count.
+  // (std::max drops a NaN, so finiteness is tracked on its own.)
+  double real_moved = 0.0, image_moved = 0.0, growth = 0.0;
+  bool finite = true;
+  const auto reals = static_cast<std::ptrdiff_t>(real);
+  const auto image_count = static_cast<std::ptrdiff_t>(images.count);
+#pragma omp parallel for schedule(static) num_threads(thread_count(threads_)) \
+    reduction(max : real_moved, growth) reduction(&& : finite) if (reals > 20000)
+  for (std::ptrdiff_t k = 0; k < reals; ++k) {
+    const double moved = displacement_squared(x, k, k), grown = radius[k] - built_radii_[k];
+    finite = finite && std::isfinite(moved) && std::isfinite(grown);
+    real_moved = std::max(real_moved, moved);
+    growth = std::max(growth, grown);
+  }
+  for (std::ptrdiff_t c = 0; c < image_count; ++c) {
+    const double moved = displacement_squared(images.coordinates, c, real + c);
+    finite = finite && std::isfinite(moved);
+    image_moved = std::max(image_moved, moved);
+  }
+  if (!finite) return false;
+  real_moved = std::sqrt(real_moved);
+  image_moved = std::sqrt(image_moved);
+  const double guard = 1e-9 * (built_largest_radius_ + skin_);
+  if (!(real_moved + std::max(real_moved, image_moved) + growth <= skin_ - guard)) return false;
+  filter_candidates(store, radius, images);
+  return true;
+}
+
+namespace {
+
+/// The candidates [first, last) of a row that are within support of point i now, mapped to
+/// store indices, appended to `out` in order; returns how many.
+template <int D>
+std::size_t filter_row(const double* point, double radius_i, const std::uint32_t* first,
+                       const std::uint32_t* last, const double* const* coordinates,
+                       const double* radius, std::size_t real, const std::int32_t* slot,
+                       std::uint32_t* out) {
+  std::size_t found = 0;
+  for (const std::uint32_t* k = first; k < last; ++k) {
+    std::uint32_t j = *k;
+    if (j >= real) {
+      // An image: its store index, if it is a ghost now. Slots grow with the image index, so
+      // the row stays in increasing j.
+      const std::int32_t ghost = slot[j - real];
+      if (ghost < 0) continue;
+      j = static_cast<std::uint32_t>(real + ghost);
+    }
+    const double squared = squared_distance_to<D>(point, coordinates, j);
+    out[found] = j;
+    found += within_support(squared, radius_i, radius[j]) ? 1 : 0;
+  }
+  return found;
+}
+
+}  // namespace
+
+void NeighbourSearch::filter_candidates(const ParticleStore& store, const double* radius,
+                                        const ImagePoints& images) {
+  const std::size_t real = store.real_count();
+  const double* coordinates[3] = {nullptr, nullptr, nullptr};
+  for (int a = 0; a < dimension_; ++a) coordinates[a] = store.component(store.position(), a);
+  const auto filter = dimension_ == 1   ? &filter_row<1>
+                      : dimension_ == 2 ? &filter_row<2>
+                                        : &filter_row<3>;
+  const int threads = thread_count(threads_);
+  list_.offsets.assign(real + 1, 0);
+  if (thread_rows_.size() < static_cast<std::size_t>(threads)) thread_rows_.resize(threads);
+  std::vector<std::size_t> used(threads, 0);
+  const std::uint64_t* offsets = candidates_.offsets.data();
+  const std::uint32_t* candidates = candidates_.neighbours.data();
+  const int d = dimension_;
+#pragma omp parallel num_threads(threads)
+  {
+    const int team = omp_get_num_threads(), me = omp_get_thread_num();
+    const std::size_t begin = real * me / team, end = real * (me + 1) / team;
+    std::vector<std::uint32_t>& buffer = thread_rows_[me];
+    const std::size_t bound = offsets[end] - offsets[begin];
+    if (buffer.size() < bound) buffer.resize(bound);
+    std::size_t filled = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      const double point[3] = {coordinates[0][i], d >= 2 ? coordinates[1][i] : 0.0,
+                               d == 3 ? coordinates[2][i] : 0.0};
+      const std::size_t found =
+          filter(point, radius[i], candidates + offsets[i], candidates + offsets[i + 1],
+                 coordinates, radius, real, images.slot, buffer.data() + filled);
       list_.offsets[i + 1] = found;
       filled += found;
     }

@@ -235,6 +235,9 @@ RunResult Simulation::run(RunObserver* observer) {
   std::int64_t steps_taken = 0;
   std::uint64_t last_checkpoint_step = static_cast<std::uint64_t>(-1);
   const int checkpoint_every = model_.output.checkpoint_every;
+  // The last good state, written instead of the failed one if a step fails: one buffer, refilled
+  // every step (fill_checkpoint reuses its arrays).
+  io::Checkpoint last_good;
 
   while (true) {
     if (time_ >= schedule_.stop_time()) {
@@ -247,9 +250,7 @@ RunResult Simulation::run(RunObserver* observer) {
       break;
     }
     if (options_.reorder_every > 0 && step_ % options_.reorder_every == 0) executor_->reorder();
-    // The last good state, written instead of the failed one if this step fails.
-    const io::Checkpoint last_good =
-        io::make_checkpoint(*store_, options_.case_hash, {time_, dt_, step_, 0});
+    io::fill_checkpoint(*store_, options_.case_hash, {time_, dt_, step_, 0}, last_good);
 
     context_->set_time(time_, dt_);
     std::string problem;

@@ -4,6 +4,7 @@ seiche_add_test(test_exec
     backend_pair_test.cpp
     executor_threads_test.cpp
     executor_test.cpp
+    neighbour_skin_executor_test.cpp
   LIBS seiche_exec seiche_expr muparser::muparser
   LABELS exec)
 

@@ -8,8 +8,18 @@
 /// (each particle writes only itself, into fresh arrays swapped in after the stage), OpenMP over
 /// particles. Results are bitwise identical for any thread count.
 ///
+/// Neighbour lists use a skin (neighbour_search.hpp): a full build makes candidate lists and
+/// candidate ghosts with a margin; writing positions or the radius field only marks the lists
+/// stale, and the next pair stage refines them (ghosts moved with GhostBoundary::follow, lists
+/// filtered) when the candidates are still valid, else rebuilds. Either way the lists and ghosts
+/// equal those of a fresh build, so results do not depend on the skin. The environment variable
+/// SEICHE_NEIGHBOUR_SKIN sets the skin fraction (0 turns the skin off: every change rebuilds
+/// without candidates, as before the skin); SEICHE_NEIGHBOUR_STATS=1 prints the counts of full
+/// builds and refinements to stderr when the executor ends.
+///
 /// The evaluation itself sits behind `Backend`, so a native (generated C++) backend can follow
 /// the bytecode one.
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -50,6 +60,7 @@ class Executor {
   /// Adds the plan's fields to `store` (which holds the particles' positions already).
   Executor(const plan::Plan& plan, ParticleStore& store, GhostBoundary* ghosts,
            const double* domain_lower, const double* domain_upper, int threads);
+  ~Executor();
 
   /// Runs the stages of `program` in order.
   void run(const plan::Program& program);
@@ -63,10 +74,19 @@ class Executor {
   /// Plan field index -> store FieldId.
   int store_field(int plan_field) const { return store_field_[plan_field]; }
 
-  /// Tells the executor that positions (or radii) changed outside a stage, e.g. in the integrator.
-  void positions_changed() { neighbours_valid_ = false; }
-  /// Sorts particles by cell for locality (call every k steps); invalidates neighbour lists.
+  /// Tells the executor that positions (or radii) changed outside a stage, e.g. in the
+  /// integrator: the lists are refined (or rebuilt) before the next pair stage.
+  void positions_changed() { mark_stale(); }
+  /// Sorts particles by cell for locality (call every k steps); the next pair stage rebuilds.
   void reorder();
+
+  /// The neighbour skin as a fraction of the largest radius (NeighbourSearch::set_skin_fraction);
+  /// <= 0 turns the skin off. Takes effect at the next full build.
+  void set_neighbour_skin(double fraction);
+  double neighbour_skin() const { return skin_fraction_; }
+  /// How the lists were brought up to date so far: full builds and refinements.
+  std::uint64_t neighbour_builds() const { return neighbour_builds_; }
+  std::uint64_t neighbour_refinements() const { return neighbour_refinements_; }
 
   /// Replaces the evaluation backend (e.g. by a native one); the bytecode backend by default.
   void set_backend(std::unique_ptr<Backend> backend) { backend_ = std::move(backend); }
@@ -79,8 +99,15 @@ class Executor {
   void set_threads(int threads);
 
  private:
-  /// Builds ghosts and neighbour lists unless they are valid for `radius_field` (a plan field).
+  /// Brings ghosts and neighbour lists up to date for `radius_field` (a plan field): nothing
+  /// when current, a refinement when stale and the candidates are still valid, else a build.
   void ensure_neighbours(int radius_field);
+  /// Refines stale lists; false when the candidates are no longer valid.
+  bool refine_neighbours(FieldId radius);
+  void build_neighbours(FieldId radius);
+  void mark_stale() {
+    if (neighbours_ == NeighbourState::Current) neighbours_ = NeighbourState::Stale;
+  }
   /// The radius field of the first pair stage of the plan's groups (for sorting), or -1.
   int first_radius_field() const;
 
@@ -91,8 +118,15 @@ class Executor {
   std::unique_ptr<Backend> backend_;
   std::vector<int> store_field_;
   std::vector<double> scalars_;
-  bool neighbours_valid_ = false;
+  /// Invalid: build before use. Stale: positions or radii changed since the lists were made
+  /// (refine or build). Current: the lists and ghosts fit the store.
+  enum class NeighbourState { Invalid, Stale, Current };
+  NeighbourState neighbours_ = NeighbourState::Invalid;
   int neighbours_radius_field_ = -1;
+  double skin_fraction_ = NeighbourSearch::default_skin_fraction;
+  bool skin_in_use_ = false;  ///< the last build made candidates
+  std::uint64_t neighbour_builds_ = 0, neighbour_refinements_ = 0;
+  bool print_neighbour_stats_ = false;
   int threads_;
 };
 

@@ -48,6 +48,12 @@ Checkpoint make_checkpoint(const ParticleStore& store, const std::string& case_h
                            const RunClock& clock,
                            std::vector<std::pair<std::string, std::string>> extra = {});
 
+/// \brief make_checkpoint into an existing checkpoint, reusing its arrays (no allocation when
+/// the store has the same shape as at the last fill): for the per-step "last good" state. The
+/// extra pairs are cleared.
+void fill_checkpoint(const ParticleStore& store, const std::string& case_hash,
+                     const RunClock& clock, Checkpoint& checkpoint);
+
 /// \brief Writes `checkpoint` to `path`: binary, atomic, versioned, checksummed. Throws IoError.
 void write_checkpoint(const std::string& path, const Checkpoint& checkpoint);
 

@@ -23,11 +23,21 @@
 ///     x - 2 d n, n the outward normal at the closest point of the ellipse, d = (x - p).n < 0.
 /// Rmax, not the particle's own radius, decides: a neighbour with a larger radius may reach the
 /// image, and the neighbour list must hold every pair within max(R_i, R_j) (neighbour_search.hpp).
+///
+/// Candidates (the neighbour skin, neighbour_search.hpp). `rebuild` with a margin m > 0 also
+/// keeps the *candidate* images: those the rules make with Rmax + m in place of Rmax (a superset
+/// of the ghosts, each image made by the same steps in the same order). `follow` then brings the
+/// ghosts up to date after positions or radii changed, without a new search: it moves every
+/// candidate to the current image of its source and makes the ghosts exactly the images a fresh
+/// `rebuild` (margin 0) would make now, in its order, with every field filled; so the store is
+/// bitwise the same either way. It fails when a fresh rebuild would make an image that is not a
+/// candidate (a point came within Rmax of a face since the build), and the caller rebuilds.
 #include <cstdint>
 #include <vector>
 
 #include "seiche/core/diagnostics.hpp"
 #include "seiche/core/model.hpp"
+#include "seiche/particles/neighbour_search.hpp"
 #include "seiche/particles/particle_store.hpp"
 
 namespace seiche {
@@ -48,7 +58,19 @@ class GhostBoundary {
   /// Makes the images (see the file comment), sizes the store's ghost range, and fills every
   /// field of every ghost (positions, copied scalars, mapped vectors); a ghost's id is its
   /// source's. A uniform radius may be given instead of a field (radius_field = -1).
-  void rebuild(ParticleStore& store, FieldId radius_field, double uniform_radius = 0.0);
+  /// With `margin` > 0 also keeps the candidate images of Rmax + margin (file comment).
+  void rebuild(ParticleStore& store, FieldId radius_field, double uniform_radius = 0.0,
+               double margin = 0.0);
+  /// Moves the candidates to the current images of their sources and makes the ghosts what
+  /// rebuild(store, radius_field, uniform_radius) would make now (file comment). Returns false,
+  /// the ghosts then unspecified, when one of those images is not a candidate or the number of
+  /// real particles changed since the rebuild.
+  bool follow(ParticleStore& store, FieldId radius_field, double uniform_radius = 0.0);
+  /// The candidates as points for NeighbourSearch::build_candidates / refine: current
+  /// positions, sources, and each one's ghost index (or -1). Valid until the next rebuild or
+  /// follow.
+  ImagePoints candidate_points() const;
+  std::size_t candidate_count() const { return candidates_.size(); }
   /// Copies the current values of `fields` from sources into ghosts (vectors mapped; the
   /// position field, if listed, is recomputed from the source's position).
   void refresh(ParticleStore& store, const std::vector<FieldId>& fields) const;
@@ -80,17 +102,40 @@ class GhostBoundary {
     double centre[2];
     double semi_axes[2];
   };
+  /// A candidate image: made from point `parent` (a real particle if < real_count(), else
+  /// candidate parent - real_count()) by `operation` (periodic axis k: 2k up, 2k + 1 down; then
+  /// the planes, then the ellipses, numbered on).
+  struct Candidate {
+    Image image;
+    std::uint32_t parent;
+    int operation;
+  };
   /// (x/a)^2 + (y/b)^2 in the ellipse's frame: < 1 inside, 1 on the wall.
   static double ellipse_level(const Ellipse& ellipse, const double* point);
   void add_wall(const Boundary& boundary);
-  void add_image(const Image& from, const double linear[3][3], const double offset[3]);
+  /// The image x -> linear (from(x)) + offset.
+  static Image compose(const Image& from, const double linear[3][3], const double offset[3]);
+  /// One pass of the image rules over the real particles and the candidates, in the rules'
+  /// order. `create`: makes the candidates (reach largest_radius + margin). Always: marks as
+  /// ghosts those a rebuild with margin 0 would make (reach largest_radius), and (not creating)
+  /// re-derives the ellipse images. Returns false when such a ghost is not a candidate.
+  bool walk(const ParticleStore& store, double largest_radius, double margin, bool create);
+  /// Ghosts from the marked candidates: images_, the store's ghost range, ids, every field;
+  /// and the candidates' current positions.
+  void place_ghosts(ParticleStore& store);
 
   int dimension_;
   double lower_[3] = {0, 0, 0}, upper_[3] = {0, 0, 0};
   std::vector<int> periodic_axes_;
   std::vector<Plane> planes_;  ///< in axis order
   std::vector<Ellipse> ellipses_;
-  std::vector<Image> images_;
+  std::vector<Image> images_;  ///< the ghosts: ghost k is store index real_count() + k
+  std::vector<Candidate> candidates_;
+  std::vector<char> is_ghost_;                ///< per candidate
+  std::vector<std::int32_t> slots_;           ///< per candidate: ghost index or -1
+  std::vector<std::uint32_t> candidate_sources_;
+  std::vector<double> candidate_coordinates_[3];
+  std::size_t built_real_ = 0;
 };
 
 }  // namespace seiche

@@ -19,6 +19,23 @@
 ///
 /// The search itself is open on every axis: periodic and mirror axes are served by ghost images
 /// (GhostBoundary), so a pair's x_i - x_j is always the plain difference of stored positions.
+///
+/// Skin (Verlet list). Instead of building the list from scratch whenever positions or radii
+/// change, a caller may build *candidate* lists once with a margin, the skin s:
+///
+///   const double skin = search.skin_width(store, radius_field);      // fraction * max R
+///   ghosts.rebuild(store, radius_field, 0.0, skin);                 // candidate images too
+///   search.build_candidates(store, radius_field, ghosts.candidate_points(), skin);
+///   ... positions and radii change ...
+///   if (!(ghosts.follow(store, radius_field) &&
+///         search.refine(store, radius_field, ghosts.candidate_points())))
+///     /* rebuild as above */;
+///
+/// Candidate j of i: |x_i - x_j| < max(R_i, R_j) + s at the build. `refine` derives the exact
+/// list by testing every candidate with `within_support` on the current positions and radii:
+/// the rows are exactly those `build` gives for the same store (same j, same order), so every
+/// pair sum rounds the same way with or without the skin. The candidates stay valid while no
+/// pair left out can have come within reach (see `refine` for the exact criterion).
 #include <cstdint>
 #include <vector>
 
@@ -26,6 +43,17 @@
 #include "seiche/particles/particle_store.hpp"
 
 namespace seiche {
+
+/// Points that candidate lists see as neighbours j besides the store's real particles: the
+/// candidate images of GhostBoundary (boundary.hpp). Image c sits at coordinates[a][c], copies
+/// real particle source[c] (so its radius is the source's), and is store particle
+/// real_count() + slot[c] when it is a ghost at present, or not in the store (slot[c] = -1).
+struct ImagePoints {
+  std::size_t count = 0;
+  const double* coordinates[3] = {nullptr, nullptr, nullptr};
+  const std::uint32_t* source = nullptr;
+  const std::int32_t* slot = nullptr;
+};
 
 struct NeighbourList {
   std::vector<std::uint64_t> offsets;     ///< real_count + 1 entries
@@ -63,13 +91,54 @@ class NeighbourSearch {
   /// (radius_field = -1, uniform_radius > 0).
   void build(const ParticleStore& store, FieldId radius_field, double uniform_radius = 0.0);
 
+  /// The skin as a fraction of the largest radius (default `default_skin_fraction`); must be
+  /// >= 0. With 0 `refine` always fails (every change rebuilds).
+  void set_skin_fraction(double fraction) { skin_fraction_ = fraction; }
+  double skin_fraction() const { return skin_fraction_; }
+  static constexpr double default_skin_fraction = 0.1;
+  /// skin_fraction() times the largest radius of the real particles: the skin to pass to
+  /// GhostBoundary::rebuild and build_candidates.
+  double skin_width(const ParticleStore& store, FieldId radius_field,
+                    double uniform_radius = 0.0) const;
+
+  /// Builds candidate lists over the real particles of `store` and `images`: the row of real i
+  /// holds every j (real: j < real_count(); image c: j = real_count() + c) with
+  /// |x_i - x_j| < max(R_i, R_j) + skin, in increasing j. Remembers the positions and radii it
+  /// was built from, then derives list() as `refine` does (the images' slots must be current).
+  void build_candidates(const ParticleStore& store, FieldId radius_field,
+                        const ImagePoints& images, double skin, double uniform_radius = 0.0);
+  /// Derives list() from the candidates for the store's current positions and radii (ghosts
+  /// included, which `images` must describe: GhostBoundary::follow done) when the candidates
+  /// are still valid, i.e. the store has as many real particles and `images` as many points as
+  /// at the build, and
+  ///   max_i |dx_i| + max_j |dx_j| + max(0, max_i dR_i) <= skin - guard,
+  /// dx the displacement since the build (i over the real particles, j over reals and images),
+  /// dR the radius growth, guard = 1e-9 (max R + skin) a margin far above rounding. Then a pair
+  /// left out (|d| >= max(R_i, R_j) + skin at the build) is still at least max(R_i, R_j) apart
+  /// now (triangle inequality), so the list equals build()'s. Returns false otherwise (list()
+  /// unchanged; the caller rebuilds), also when a position or radius is not finite.
+  bool refine(const ParticleStore& store, FieldId radius_field, const ImagePoints& images,
+              double uniform_radius = 0.0);
+  /// True after build_candidates (until the next build(), sort() or forget_candidates()).
+  bool has_candidates() const { return has_candidates_; }
+  void forget_candidates() { has_candidates_ = false; }
+  /// The candidate lists of the last build_candidates (j numbered as described there).
+  const NeighbourList& candidates() const { return candidates_; }
+
   const NeighbourList& list() const { return list_; }
   /// The grid of the last build (for diagnostics and benchmarks).
   const CellGrid& grid() const { return grid_; }
 
  private:
-  /// Lays grid_ over the first `count` particles with cells `cell_width` wide.
-  void layout_grid(const ParticleStore& store, std::size_t count, double cell_width);
+  /// Lays grid_ over the first `count` points with cells `cell_width` wide.
+  void layout_grid(const double* const* coordinates, std::size_t count, double cell_width);
+  /// The rows of the first `real` points over all `total` points: every j with
+  /// |x_i - x_j| < max(R_i, R_j) + skin, in increasing j (skin 0: the pair rule exactly).
+  void build_rows(const double* const* coordinates, const double* radius, std::size_t total,
+                  std::size_t real, double skin, NeighbourList& rows);
+  /// list_ from candidates_ for the current store (no validity check).
+  void filter_candidates(const ParticleStore& store, const double* radius,
+                         const ImagePoints& images);
 
   int dimension_;
   int threads_ = 0;
@@ -82,6 +151,14 @@ class NeighbourSearch {
   std::vector<double> sorted_radii_;
   std::vector<double> uniform_radii_;
   std::vector<std::vector<std::uint32_t>> thread_rows_;  ///< per-thread neighbour buffers
+  // The skin: candidate lists and what they were built from (reals, then images).
+  double skin_fraction_ = default_skin_fraction;
+  bool has_candidates_ = false;
+  NeighbourList candidates_;
+  double skin_ = 0.0, built_largest_radius_ = 0.0;
+  std::size_t built_real_ = 0, built_images_ = 0;
+  std::vector<double> built_coordinates_[3];
+  std::vector<double> built_radii_;
 };
 
 }  // namespace seiche
