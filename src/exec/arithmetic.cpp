@@ -30,6 +30,17 @@ void binary(double* dst, const double* a, const double* b, int lanes, Function f
 
 using plan::scalar::truth;
 
+// The AVX-512 clone may contract a multiply and an add into one FMA (one rounding instead of
+// two); the block loops compute one operation per lane, so nothing contracts there, but muparser's
+// asinh and acosh hold x * x +- 1. They run out of line, compiled for the baseline like constant
+// folding, so every clone gives the folded value bit for bit.
+[[gnu::noinline]] double asinh_not_contracted(double x) {
+  return plan::scalar::asinh(x);
+}
+[[gnu::noinline]] double acosh_not_contracted(double x) {
+  return plan::scalar::acosh(x);
+}
+
 }  // namespace
 
 SEICHE_SIMD_CLONES bool run_arithmetic(const plan::Instruction& in, RegisterBlock& registers,
@@ -153,10 +164,10 @@ SEICHE_SIMD_CLONES bool run_arithmetic(const plan::Instruction& in, RegisterBloc
       unary(dst, a, lanes, [](double x) { return std::tanh(x); });
       return true;
     case OpCode::Asinh:
-      unary(dst, a, lanes, [](double x) { return plan::scalar::asinh(x); });
+      unary(dst, a, lanes, [](double x) { return asinh_not_contracted(x); });
       return true;
     case OpCode::Acosh:
-      unary(dst, a, lanes, [](double x) { return plan::scalar::acosh(x); });
+      unary(dst, a, lanes, [](double x) { return acosh_not_contracted(x); });
       return true;
     case OpCode::Atanh:
       unary(dst, a, lanes, [](double x) { return plan::scalar::atanh(x); });

@@ -5,7 +5,10 @@
 /// kBlockLanes pairs (a block may span several particles i); the j indices are read in place
 /// from the list, and the block's runs of equal i are found once. Each instruction is one loop
 /// over the block's lanes: LoadField broadcasts the i value over its run, LoadFieldJ gathers at
-/// j, the kernel ops call the batch kernels. Each store's register is then added lane by lane, in
+/// j, the kernel ops call the batch kernels. What depends on i alone is taken once per run, as a
+/// hand-written loop hoists it out of its neighbour loop: a fused operand at i is one broadcast
+/// value per run, and a kernel whose support radius is a field at i runs run by run with 1/R
+/// computed once (prepared_code.hpp). Each store's register is then added lane by lane, in
 /// list order, to the running sum of its particle: every particle's sum has the same rounding
 /// whatever the blocking or the thread count.
 #include <omp.h>
@@ -28,39 +31,90 @@ struct PairBlock {
   const std::uint32_t* neighbour = nullptr;  ///< j of lane l
   int lanes = 0;
   int run_count = 0;
-  std::uint32_t owner[kBlockLanes];         ///< i of lane l
   std::uint32_t run_particle[kBlockLanes];  ///< i of run r
   int run_start[kBlockLanes + 1];           ///< lanes [run_start[r], run_start[r + 1])
 };
 
-/// Operand accessors of the superinstructions: a register, or a field gathered at i or j.
+/// Operand accessors of the superinstructions: a register, a field gathered at j, or a field at
+/// i, which is one value over a run (lanes of one particle) and so is read once per run and
+/// broadcast, as the hand-written loop hoists it out of its neighbour loop.
 struct FromRegister {
+  static constexpr bool kPerRun = false;
   const double* values;
   double operator()(int l) const { return values[l]; }
+  FromRegister at_particle(std::uint32_t) const { return *this; }
 };
-struct Gathered {
+struct GatheredAtJ {
+  static constexpr bool kPerRun = false;
   const double* field;
-  const std::uint32_t* index;
-  double operator()(int l) const { return field[index[l]]; }
+  const std::uint32_t* neighbour;
+  double operator()(int l) const { return field[neighbour[l]]; }
+  GatheredAtJ at_particle(std::uint32_t) const { return *this; }
+};
+struct Broadcast {
+  double value;
+  double operator()(int) const { return value; }
+};
+struct FieldAtI {
+  static constexpr bool kPerRun = true;
+  const double* field;
+  Broadcast at_particle(std::uint32_t i) const { return Broadcast{field[i]}; }
 };
 
+/// dst[l] = a(l) op b(l) over lanes [begin, end). `omp simd`: dst is a block register, which no
+/// operand aliases except at the same lane (a register operand), so there is no dependence between
+/// lanes and the loop vectorises (GCC's generic tuning builds a gather at j from element loads).
 template <class A, class B>
-[[gnu::always_inline]] inline void fused_binary(plan::OpCode op, double* dst, A a, B b, int lanes) {
+[[gnu::always_inline]] inline void fused_binary(plan::OpCode op, double* dst, A a, B b, int begin,
+                                                int end) {
   switch (op) {
     case plan::OpCode::Add:
-      for (int l = 0; l < lanes; ++l) dst[l] = a(l) + b(l);
+#pragma omp simd
+      for (int l = begin; l < end; ++l) dst[l] = a(l) + b(l);
       break;
     case plan::OpCode::Subtract:
-      for (int l = 0; l < lanes; ++l) dst[l] = a(l) - b(l);
+#pragma omp simd
+      for (int l = begin; l < end; ++l) dst[l] = a(l) - b(l);
       break;
     case plan::OpCode::Multiply:
-      for (int l = 0; l < lanes; ++l) dst[l] = a(l) * b(l);
+#pragma omp simd
+      for (int l = begin; l < end; ++l) dst[l] = a(l) * b(l);
       break;
     case plan::OpCode::Divide:
-      for (int l = 0; l < lanes; ++l) dst[l] = a(l) / b(l);
+#pragma omp simd
+      for (int l = begin; l < end; ++l) dst[l] = a(l) / b(l);
       break;
     default:
       break;  // prepare_code fuses these four only
+  }
+}
+
+/// The whole block in one loop, or run by run when an operand is a field at i.
+template <class A, class B>
+[[gnu::always_inline]] inline void fused_over_block(plan::OpCode op, double* dst, A a, B b,
+                                                    const PairBlock& block) {
+  if constexpr (A::kPerRun || B::kPerRun) {
+    for (int r = 0; r < block.run_count; ++r) {
+      const std::uint32_t i = block.run_particle[r];
+      fused_binary(op, dst, a.at_particle(i), b.at_particle(i), block.run_start[r],
+                   block.run_start[r + 1]);
+    }
+  } else {
+    fused_binary(op, dst, a, b, 0, block.lanes);
+  }
+}
+
+template <class A>
+[[gnu::always_inline]] inline void fused_with_b(plan::OpCode op, double* dst, A a,
+                                                OperandSource source, const double* field,
+                                                const double* reg, const PairBlock& block) {
+  switch (source) {
+    case OperandSource::Register:
+      return fused_over_block(op, dst, a, FromRegister{reg}, block);
+    case OperandSource::FieldAtI:
+      return fused_over_block(op, dst, a, FieldAtI{field}, block);
+    case OperandSource::FieldAtJ:
+      return fused_over_block(op, dst, a, GatheredAtJ{field, block.neighbour}, block);
   }
 }
 
@@ -73,20 +127,19 @@ struct PairSources {
 SEICHE_SIMD_CLONES void run_fused(const plan::Instruction& in, const FusedOperands& fused,
                                   const double* field_a, const double* field_b,
                                   RegisterBlock& registers, const PairBlock& block) {
-  const auto index = [&](int o) {
-    return fused.source[o] == OperandSource::FieldAtI ? block.owner : block.neighbour;
-  };
   double* dst = registers[in.dst];
-  const bool a_field = fused.source[0] != OperandSource::Register;
-  const bool b_field = fused.source[1] != OperandSource::Register;
-  if (a_field && b_field)
-    fused_binary(in.op, dst, Gathered{field_a, index(0)}, Gathered{field_b, index(1)}, block.lanes);
-  else if (a_field)
-    fused_binary(in.op, dst, Gathered{field_a, index(0)}, FromRegister{registers[in.b]},
-                 block.lanes);
-  else
-    fused_binary(in.op, dst, FromRegister{registers[in.a]}, Gathered{field_b, index(1)},
-                 block.lanes);
+  // A field operand's register slot is not renumbered: only a register operand names a register.
+  const double* reg_b = fused.source[1] == OperandSource::Register ? registers[in.b] : nullptr;
+  switch (fused.source[0]) {
+    case OperandSource::Register:
+      return fused_with_b(in.op, dst, FromRegister{registers[in.a]}, fused.source[1], field_b,
+                          reg_b, block);
+    case OperandSource::FieldAtI:
+      return fused_with_b(in.op, dst, FieldAtI{field_a}, fused.source[1], field_b, reg_b, block);
+    case OperandSource::FieldAtJ:
+      return fused_with_b(in.op, dst, GatheredAtJ{field_a, block.neighbour}, fused.source[1],
+                          field_b, reg_b, block);
+  }
 }
 
 void run_pair_block(const PreparedCode& prepared, const PairSources& sources,
@@ -98,7 +151,8 @@ void run_pair_block(const PreparedCode& prepared, const PairSources& sources,
   const std::vector<plan::Instruction>& code = prepared.block_code;
   for (std::size_t k = 0; k < code.size(); ++k) {
     const plan::Instruction& in = code[k];
-    if (prepared.fused[k].any()) {
+    const bool kernel = in.op == OpCode::KernelValue || in.op == OpCode::KernelGradientFactor;
+    if (prepared.fused[k].any() && !kernel) {
       run_fused(in, prepared.fused[k], sources.operand[0][k], sources.operand[1][k], registers,
                 block);
       continue;
@@ -129,13 +183,28 @@ void run_pair_block(const PreparedCode& prepared, const PairSources& sources,
       case OpCode::KernelValue:
       case OpCode::KernelGradientFactor: {
         // The batch kernels need an output that overlaps neither input.
-        const bool aliased = in.dst == in.a || in.dst == in.b;
+        const bool radius_at_i = prepared.fused[k].source[1] == OperandSource::FieldAtI;
+        const bool aliased = in.dst == in.a || (in.dst == in.b && !radius_at_i);
         double* out = aliased ? kernel_output : dst;
-        if (in.op == OpCode::KernelValue)
+        const bool value = in.op == OpCode::KernelValue;
+        if (radius_at_i) {
+          const double* radius = sources.operand[1][k];
+          for (int r = 0; r < block.run_count; ++r) {
+            const int start = block.run_start[r], count = block.run_start[r + 1] - start;
+            const double radius_i = radius[block.run_particle[r]];
+            if (value)
+              kernel_values_at_radius(in.kernel, dimension, registers[in.a] + start, radius_i,
+                                      out + start, count);
+            else
+              kernel_gradient_factors_at_radius(in.kernel, dimension, registers[in.a] + start,
+                                                radius_i, out + start, count);
+          }
+        } else if (value) {
           kernel_values(in.kernel, dimension, registers[in.a], registers[in.b], out, lanes);
-        else
+        } else {
           kernel_gradient_factors(in.kernel, dimension, registers[in.a], registers[in.b], out,
                                   lanes);
+        }
         if (aliased) std::copy(out, out + lanes, dst);
         break;
       }
@@ -214,8 +283,6 @@ void describe_block(const NeighbourList& list, std::uint64_t first, int lanes, s
     const std::uint64_t run_end = std::min<std::uint64_t>(list.offsets[i + 1], last);
     block.run_particle[block.run_count] = static_cast<std::uint32_t>(i);
     block.run_start[block.run_count++] = static_cast<int>(at - first);
-    std::fill(block.owner + (at - first), block.owner + (run_end - first),
-              static_cast<std::uint32_t>(i));
     at = run_end;
   }
   block.run_start[block.run_count] = lanes;

@@ -93,24 +93,34 @@ PreparedCode prepare_code(const plan::Stage& stage) {
   for (int value : final_values) last_use[value] = kLiveToEnd;
 
   // Superinstructions (pair stages): a field load read exactly once, by a binary arithmetic op,
-  // is absorbed into it.
-  std::vector<int> read_count(code.size(), 0);
-  for (int k = 0; k < count; ++k)
+  // is absorbed into it; so is a support radius loaded at i that only kernel ops read (W and gradW
+  // of a stage often share it): each kernel then runs per particle i with one radius, 1/R computed
+  // once per particle.
+  const auto is_kernel = [](plan::OpCode op) {
+    return op == plan::OpCode::KernelValue || op == plan::OpCode::KernelGradientFactor;
+  };
+  std::vector<int> read_count(code.size(), 0), radius_read_count(code.size(), 0);
+  for (int k = 0; k < count; ++k) {
     for (int o = 0; o < operand_count_of(code[k].op); ++o) ++read_count[read_value[k][o]];
+    if (is_kernel(code[k].op)) ++radius_read_count[read_value[k][1]];
+  }
   std::vector<FusedOperands> fused(code.size());
   std::vector<bool> absorbed(code.size(), false);
   if (stage.kind == plan::Stage::Kind::Pair) {
     for (int k = 0; k < count; ++k) {
       const plan::OpCode op = code[k].op;
+      const bool kernel = is_kernel(op);
       if (op != plan::OpCode::Add && op != plan::OpCode::Subtract && op != plan::OpCode::Multiply &&
-          op != plan::OpCode::Divide)
+          op != plan::OpCode::Divide && !kernel)
         continue;
-      for (int o = 0; o < 2; ++o) {
+      for (int o = kernel ? 1 : 0; o < 2; ++o) {
         const int value = read_value[k][o];
         const plan::Instruction& load = code[value];
         const bool field_load =
-            load.op == plan::OpCode::LoadField || load.op == plan::OpCode::LoadFieldJ;
-        if (!field_load || read_count[value] != 1 || last_use[value] == kLiveToEnd) continue;
+            load.op == plan::OpCode::LoadField || (load.op == plan::OpCode::LoadFieldJ && !kernel);
+        const int readers_allowed = kernel ? radius_read_count[value] : 1;
+        if (!field_load || read_count[value] != readers_allowed || last_use[value] == kLiveToEnd)
+          continue;
         fused[k].source[o] =
             load.op == plan::OpCode::LoadField ? OperandSource::FieldAtI : OperandSource::FieldAtJ;
         fused[k].field[o] = load.field;

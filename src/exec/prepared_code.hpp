@@ -13,7 +13,9 @@ namespace seiche::exec {
 
 /// Pair stages: a load read once by an Add, Subtract, Multiply or Divide is folded into that
 /// instruction, which then reads the field at i or at j itself (a superinstruction: one pass over
-/// the block instead of three). Where an operand comes from.
+/// the block instead of three); a support radius loaded at i and read once by a kernel op is
+/// folded into the kernel op (operand b), which then runs particle by particle with one radius.
+/// Where an operand comes from.
 enum class OperandSource : std::uint8_t { Register, FieldAtI, FieldAtJ };
 
 struct FusedOperands {

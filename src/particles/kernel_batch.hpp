@@ -15,6 +15,9 @@ namespace seiche::kernel_detail {
 
 using BatchFunction = void (*)(const double* r, const double* support_radius, double* out,
                                int count);
+/// A batch with one support radius for every pair (the neighbours of one particle i).
+using UniformRadiusBatchFunction = void (*)(const double* r, double support_radius, double* out,
+                                            int count);
 
 /// What one kernel file contributes to the registry.
 struct KernelEntry {
@@ -23,7 +26,20 @@ struct KernelEntry {
   const char* description;
   BatchFunction values[3];            ///< by dimension - 1
   BatchFunction gradient_factors[3];  ///< by dimension - 1
+  UniformRadiusBatchFunction values_at_radius[3];
+  UniformRadiusBatchFunction gradient_factors_at_radius[3];
 };
+
+/// The batch loops are compiled for AVX2 and for the baseline, the loader picking the clone the CPU
+/// supports (GCC function multiversioning, as the executor's block loops:
+/// src/exec/simd_clones.hpp): 4 pairs per instruction instead of 2. AVX2 does not enable FMA, so no
+/// multiply-add is contracted and both clones compute every value with the same IEEE operations:
+/// bitwise the same results.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__AVX2__)
+#define SEICHE_KERNEL_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define SEICHE_KERNEL_CLONES
+#endif
 
 /// x^P by repeated multiplication, unrolled at compile time (a loop here would stop the batch
 /// loops from vectorising).
@@ -36,8 +52,9 @@ inline double power(double x) {
 }
 
 template <class Shape, int D>
-void batch_values(const double* __restrict r, const double* __restrict support_radius,
-                  double* __restrict out, int count) {
+SEICHE_KERNEL_CLONES void batch_values(const double* __restrict r,
+                                       const double* __restrict support_radius,
+                                       double* __restrict out, int count) {
   constexpr double scale = Shape::template normalisation<D>();
   for (int k = 0; k < count; ++k) {
     const double inverse_radius = 1.0 / support_radius[k];
@@ -47,8 +64,9 @@ void batch_values(const double* __restrict r, const double* __restrict support_r
 }
 
 template <class Shape, int D>
-void batch_gradient_factors(const double* __restrict r, const double* __restrict support_radius,
-                            double* __restrict out, int count) {
+SEICHE_KERNEL_CLONES void batch_gradient_factors(const double* __restrict r,
+                                                 const double* __restrict support_radius,
+                                                 double* __restrict out, int count) {
   constexpr double scale = 4.0 * Shape::template normalisation<D>();
   for (int k = 0; k < count; ++k) {
     const double inverse_radius = 1.0 / support_radius[k];
@@ -57,14 +75,45 @@ void batch_gradient_factors(const double* __restrict r, const double* __restrict
   }
 }
 
+// The uniform-radius loops take the factors that depend on R alone out of the loop, keeping the
+// order of the operations above ((scale * R^-D) * f(q), q = (2 r) / R): the values are bitwise
+// the same as those of the loops with R[k] = R.
+template <class Shape, int D>
+SEICHE_KERNEL_CLONES void batch_values_at_radius(const double* __restrict r, double support_radius,
+                                                 double* __restrict out, int count) {
+  const double inverse_radius = 1.0 / support_radius;
+  const double scale = Shape::template normalisation<D>() * power<D>(inverse_radius);
+  for (int k = 0; k < count; ++k) {
+    const double q = 2.0 * r[k] * inverse_radius;
+    out[k] = scale * Shape::template value<D>(q);
+  }
+}
+
+template <class Shape, int D>
+SEICHE_KERNEL_CLONES void batch_gradient_factors_at_radius(const double* __restrict r,
+                                                           double support_radius,
+                                                           double* __restrict out, int count) {
+  const double inverse_radius = 1.0 / support_radius;
+  const double scale = 4.0 * Shape::template normalisation<D>() * power<D + 2>(inverse_radius);
+  for (int k = 0; k < count; ++k) {
+    const double q = 2.0 * r[k] * inverse_radius;
+    out[k] = scale * Shape::template gradient_over_q<D>(q);
+  }
+}
+
 template <class Shape>
 constexpr KernelEntry make_entry(KernelId id, const char* name, const char* description) {
-  return KernelEntry{id,
-                     name,
-                     description,
-                     {&batch_values<Shape, 1>, &batch_values<Shape, 2>, &batch_values<Shape, 3>},
-                     {&batch_gradient_factors<Shape, 1>, &batch_gradient_factors<Shape, 2>,
-                      &batch_gradient_factors<Shape, 3>}};
+  return KernelEntry{
+      id,
+      name,
+      description,
+      {&batch_values<Shape, 1>, &batch_values<Shape, 2>, &batch_values<Shape, 3>},
+      {&batch_gradient_factors<Shape, 1>, &batch_gradient_factors<Shape, 2>,
+       &batch_gradient_factors<Shape, 3>},
+      {&batch_values_at_radius<Shape, 1>, &batch_values_at_radius<Shape, 2>,
+       &batch_values_at_radius<Shape, 3>},
+      {&batch_gradient_factors_at_radius<Shape, 1>, &batch_gradient_factors_at_radius<Shape, 2>,
+       &batch_gradient_factors_at_radius<Shape, 3>}};
 }
 
 /// x if x > 0, else 0 (the "+" in (1 - q/2)_+), written as (x + |x|) / 2, which is exact in

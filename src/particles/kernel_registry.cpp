@@ -60,6 +60,16 @@ void kernel_gradient_factors(KernelId kernel, int dimension, const double* r,
   entry(kernel).gradient_factors[dimension - 1](r, support_radius, out, count);
 }
 
+void kernel_values_at_radius(KernelId kernel, int dimension, const double* r, double support_radius,
+                             double* out, int count) {
+  entry(kernel).values_at_radius[dimension - 1](r, support_radius, out, count);
+}
+
+void kernel_gradient_factors_at_radius(KernelId kernel, int dimension, const double* r,
+                                       double support_radius, double* out, int count) {
+  entry(kernel).gradient_factors_at_radius[dimension - 1](r, support_radius, out, count);
+}
+
 double kernel_value(KernelId kernel, int dimension, double r, double support_radius) {
   double out;
   kernel_values(kernel, dimension, &r, &support_radius, &out, 1);

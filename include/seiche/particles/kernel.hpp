@@ -49,5 +49,12 @@ void kernel_values(KernelId kernel, int dimension, const double* r, const double
 /// out[k] = F(r[k], R[k]) for k < count. `out` must not overlap the inputs.
 void kernel_gradient_factors(KernelId kernel, int dimension, const double* r,
                              const double* support_radius, double* out, int count);
+/// The same two batches with one support radius for the whole batch (the neighbours of one
+/// particle i in gather form, W at R_i): 1/R is computed once instead of once per pair. The
+/// values are bitwise those of kernel_values / kernel_gradient_factors with R[k] = R.
+void kernel_values_at_radius(KernelId kernel, int dimension, const double* r, double support_radius,
+                             double* out, int count);
+void kernel_gradient_factors_at_radius(KernelId kernel, int dimension, const double* r,
+                                       double support_radius, double* out, int count);
 
 }  // namespace seiche
