@@ -209,11 +209,20 @@ std::vector<Lowering::Target> Lowering::neighbour_sums(const Node& node, int set
                                                        std::vector<Fragment>& out) {
   const NeighbourOperator& op = *node.neighbour_operator;
   const Node& operand = *node.children[0];
-  // The operand is read at i and at j: a plain field directly, anything else from a temporary
-  // computed per particle before the pass.
-  int operand_field = operand.kind == Node::Kind::Name && operand.resolution == Resolution::Field ? operand.field : -1;
-  if (operand_field < 0) {
-    operand_field = add_temporary(std::string(op.name) + "_operand", field_type(operand.type));
+  // The operand is read at i and at j straight from its field when it is a field or one component
+  // of a vector field: a wall image then gives its own value (images reflect vector fields as a
+  // whole). Anything else comes from a temporary computed per particle before the pass, which an
+  // image copies from its source unreflected.
+  std::vector<Target> operand_components;
+  const bool field_operand = operand.kind == Node::Kind::Name && operand.resolution == Resolution::Field;
+  const bool component_operand = operand.kind == Node::Kind::Component &&
+                                 operand.children[0]->kind == Node::Kind::Name &&
+                                 operand.children[0]->resolution == Resolution::Field;
+  if (field_operand) operand_components = components_of(operand.field);
+  if (component_operand) operand_components = {{operand.children[0]->field, operand.component}};
+  if (operand_components.empty()) {
+    const int operand_field = add_temporary(std::string(op.name) + "_operand", field_type(operand.type));
+    operand_components = components_of(operand_field);
     Fragment argument;
     argument.kind = Stage::Kind::Pointwise;
     argument.set = set;
@@ -231,7 +240,7 @@ std::vector<Lowering::Target> Lowering::neighbour_sums(const Node& node, int set
   fragment.radius_field = node.radius_field;
   CodeBuilder& code = fragment.code;
   PairOperands pair{code, symbols_.dimension, {}, {}, 0, {}, 0, {}};
-  for (const auto& [field, component] : components_of(operand_field)) {
+  for (const auto& [field, component] : operand_components) {
     pair.at_i.push_back(code.load_field(field, component));
     pair.at_j.push_back(code.load_field_at_j(field, component));
   }

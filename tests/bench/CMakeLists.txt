@@ -3,3 +3,13 @@
 # Times are never asserted.
 seiche_add_test(bench_drivers_test SOURCES drivers_smoke_test.cpp LABELS bench)
 add_dependencies(bench_drivers_test seiche)
+
+# Smoke test of bench_native_cases (bench/native.cmake; docs/benchmarks.md, "Native cases"): its
+# tiny mode must run every benchmark with compiled and native steps agreeing. bench/ is added after
+# tests/, so the binary's path is a generator expression.
+if(SEICHE_BUILD_BENCH)
+  seiche_add_test(bench_native_cases_test SOURCES native_cases_smoke_test.cpp LABELS bench)
+  target_compile_definitions(bench_native_cases_test PRIVATE
+    SEICHE_NATIVE_CASES_BINARY="$<TARGET_FILE:bench_native_cases>")
+  add_dependencies(bench_native_cases_test bench_native_cases)
+endif()

@@ -288,5 +288,24 @@ TEST(Plan, ShallowWaterModelFusesTheDepthSumsAndKeepsTheIteration) {
   if (std::getenv("SEICHE_PRINT_PLAN")) std::cout << plan.describe();
 }
 
+// A neighbour operator of one component of a vector field reads that component at j straight
+// from the field, so that a wall image gives its own, reflected value. Through a per-particle
+// temporary the image would carry its source's unreflected component (found by the
+// native-versus-compiled lake benchmark: grad(v.x) at the wall used the source's v.x).
+TEST(Plan, OperatorOfAVectorComponentReadsTheFieldAtJWithoutATemporary) {
+  Model model = make_model({"V", "R", "s"}, {"v", "gvx"});
+  model.groups.push_back(make_group({"gvx = grad(v.x)", "d(s)/dt = gvx.x + gvx.y"}));
+  const plan::Plan plan = compile_or_fail(model);
+  for (const plan::PlanField& field : plan.fields)
+    EXPECT_EQ(field.name.find("_operand"), std::string::npos) << plan.describe();
+  const int v = plan.find_field("v");
+  bool reads_v_x_at_j = false;
+  for (const Stage& stage : plan.groups[0].body.stages)
+    if (stage.kind == Stage::Kind::Pair)
+      for (const auto& [field, component] : stage.fields_read_at_j)
+        if (field == v && component == 0) reads_v_x_at_j = true;
+  EXPECT_TRUE(reads_v_x_at_j) << plan.describe();
+}
+
 }  // namespace
 }  // namespace seiche::test
