@@ -56,3 +56,9 @@ add_executable(stress_dam_break_error dam_break_error.cpp)
 target_link_libraries(stress_dam_break_error PRIVATE seiche_flags seiche_swe_test_run
   seiche_test_support)
 target_include_directories(stress_dam_break_error PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+seiche_add_test(stress_particle_order_test
+  SOURCES particle_order_test.cpp
+  LIBS seiche_stress_test_support
+  LABELS stress)
+add_dependencies(stress_particle_order_test seiche)

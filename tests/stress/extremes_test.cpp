@@ -100,16 +100,15 @@ const RunResult& jittered_lake_run() {
                   "jittered_rest_" + kMode);
 }
 
-// Disabled until the two faults of docs/stability.md ("Jittered lake at rest") are fixed: the
-// jittered fill puts particles outside the ellipse wall (pinned by
-// JitteredFill.EveryParticleStartsInsideTheShapeItFills), and the kernel-sum calibration does
-// not converge on the jittered lattice, so the lake starts with a surface tens of cm off.
-TEST(STRESS_SUITE(StressLakeAtRest), DISABLED_JitteredLatticeStaysFiniteInsideAndGainsNoEnergy) {
+// Session 1 kept these disabled: the jittered fill put particles outside the wall (fixed, pinned by
+// JitteredFill.*), and the model let the disorder grow into currents (fixed in session 2 by the
+// kernel-sum regularisation of the lake cases, docs/validation.md "Lake model").
+TEST(STRESS_SUITE(StressLakeAtRest), JitteredLatticeStaysFiniteInsideAndGainsNoEnergy) {
   check_run(jittered_lake_run(), "lake_at_rest_jittered", elliptic_basin(), kGravity, true,
             "lake_at_rest jitter 0.25 " + kMode);
 }
 
-TEST(STRESS_SUITE(StressLakeAtRest), DISABLED_JitteredLatticeSettlesBelowTheSpeedBound) {
+TEST(STRESS_SUITE(StressLakeAtRest), JitteredLatticeSettlesBelowTheSpeedBound) {
   const RunFigures figures = check_run(jittered_lake_run(), "lake_at_rest_jittered",
                                        elliptic_basin(), kGravity, false,
                                        "lake_at_rest jitter 0.25 speed " + kMode);
