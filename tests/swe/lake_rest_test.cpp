@@ -67,14 +67,15 @@ double wind_coefficient(double speed) {
   return 1.2e-6 + 2.25e-6 * excess * excess;
 }
 
-void check_flat_lake(double depth, double wind_x, double wind_y, const std::string& label) {
+void check_flat_lake(double depth, double wind_x, double wind_y, const std::string& label,
+                     const std::string& ramp = "") {
   char wx[32], wy[32], b0[32];
   std::snprintf(wx, sizeof wx, "%.17g", wind_x);
   std::snprintf(wy, sizeof wy, "%.17g", wind_y);
   std::snprintf(b0, sizeof b0, "%.17g", depth);
-  const swe_test::RunResult& run = swe_test::run_case_once(
-      "lake_square_flat", {{"dx", kSquareSpacing}, {"depth", b0}, {"wx", wx}, {"wy", wy}},
-      label + kSuffix);
+  swe_test::Settings settings = {{"dx", kSquareSpacing}, {"depth", b0}, {"wx", wx}, {"wy", wy}};
+  if (!ramp.empty()) settings.emplace_back("ramp", ramp);
+  const swe_test::RunResult& run = swe_test::run_case_once("lake_square_flat", settings, label + kSuffix);
   ASSERT_EQ(run.exit_code, 0) << run.errors;
   const swe_test::Frame frame = swe_test::read_frame(run.folder, "lake_square_flat");
   EXPECT_NEAR(frame.time, 25 * 3600.0, 1e-6);
@@ -104,18 +105,16 @@ TEST(SWE_LAKE_FLAT_SUITE, SurfacePlaneBalancesWindStressAtDefaultWindAndDepth) {
   check_flat_lake(2.0, -10.0, 10.0, "lake_square_flat_default");
 }
 
-// Known to fail at both spacings (docs/validation.md, "lake_square_flat"): a basin seiche of 1-2 mm/s
-// that does not decay keeps the max speed above 1e-3 m/s (1.1e-3 at 900 particles, 1.9e-3 at
-// 3025). The default suite must stay green, so the coarse build keeps this test disabled
-// (--gtest_also_run_disabled_tests runs it); the long build runs it and reports the failure.
-// The thresholds are the and stay as they are.
-#ifdef SWE_LAKE_COARSE
-#define SWE_ONE_METRE_TEST DISABLED_SurfacePlaneBalancesWindStressAtOneMetreDepth
-#else
-#define SWE_ONE_METRE_TEST SurfacePlaneBalancesWindStressAtOneMetreDepth
-#endif
-TEST(SWE_LAKE_FLAT_SUITE, SWE_ONE_METRE_TEST) {
-  check_flat_lake(1.0, -10.0, 10.0, "lake_square_flat_depth1");
+// At 1 m the default 3 h ramp rings the basin's seiche (period 2 L / sqrt(g b) = 21 min) almost
+// at its largest: a linear ramp over T_r excites it in proportion to |sin(pi T_r / T)| / (pi T_r / T),
+// and sin(pi 10800 / 1277) = 0.99, where at 2 m sin(pi 10800 / 903) = -0.10. Quadratic Manning
+// friction hardly damps a seiche of mm/s. So the exact depth-averaged answer still moves at 25 h:
+// the independent grid solver bench/reference/lake_grid (same equations, 40 m cells) gives
+// 2.6e-3 m/s at 25 h with the 3 h ramp, 1.7e-3 with 4 h and 1.7e-4 with 6 h. This check therefore
+// ramps the wind over 6 h, so that the 1e-3 m/s asks for the numerics and not for a physical
+// seiche. (At the 3 h ramp Seiche gives 1.9e-3 m/s, beside the grid's 2.6e-3: docs/validation.md.)
+TEST(SWE_LAKE_FLAT_SUITE, SurfacePlaneBalancesWindStressAtOneMetreDepthWithASixHourRamp) {
+  check_flat_lake(1.0, -10.0, 10.0, "lake_square_flat_depth1_ramp6h", "6*3600");
 }
 
 TEST(SWE_LAKE_FLAT_SUITE, SurfacePlaneBalancesWindStressAtAnEasterlyBreeze) {
