@@ -56,16 +56,7 @@ std::vector<Register> Lowering::lower(const Node& node, CodeBuilder& code, Mode 
   // Hoisting: a non-trivial subterm of a pair term that reads only particle i is computed once
   // per particle by a pointwise fragment, not once per pair.
   if (mode == Mode::Pair && hoist && node.dependence == kOnI && !is_trivial(node)) {
-    const int temporary = add_temporary("hoisted", field_type(node.type));
-    Fragment fragment;
-    fragment.kind = Stage::Kind::Pointwise;
-    fragment.set = set;
-    const std::vector<Register> value = lower(node, fragment.code, Mode::Pair, false, set, out);
-    const auto targets = components_of(temporary);
-    for (std::size_t c = 0; c < targets.size(); ++c)
-      fragment.stores.push_back({value[c], targets[c].first, targets[c].second});
-    fragment.description = "hoisted i-only term " + to_string(node) + " -> " + plan_.fields[temporary].name;
-    out.push_back(std::move(fragment));
+    const auto targets = into_temporary(node, Mode::Pair, set, "hoisted", "hoisted i-only term", out);
     std::vector<Register> loads;
     for (const auto& [field, component] : targets) loads.push_back(code.load_field(field, component));
     return loads;
@@ -220,20 +211,9 @@ std::vector<Lowering::Target> Lowering::neighbour_sums(const Node& node, int set
                                  operand.children[0]->resolution == Resolution::Field;
   if (field_operand) operand_components = components_of(operand.field);
   if (component_operand) operand_components = {{operand.children[0]->field, operand.component}};
-  if (operand_components.empty()) {
-    const int operand_field = add_temporary(std::string(op.name) + "_operand", field_type(operand.type));
-    operand_components = components_of(operand_field);
-    Fragment argument;
-    argument.kind = Stage::Kind::Pointwise;
-    argument.set = set;
-    const std::vector<Register> value = lower(operand, argument.code, Mode::Pointwise, false, set, out);
-    const auto components = components_of(operand_field);
-    for (std::size_t c = 0; c < components.size(); ++c)
-      argument.stores.push_back({value[c], components[c].first, components[c].second});
-    argument.description = "operand of " + std::string(op.name) + ": " + to_string(operand) + " -> " +
-                           plan_.fields[operand_field].name;
-    out.push_back(std::move(argument));
-  }
+  if (operand_components.empty())
+    operand_components = into_temporary(operand, Mode::Pointwise, set, std::string(op.name) + "_operand",
+                                        "operand of " + std::string(op.name) + ":", out);
   Fragment fragment;
   fragment.kind = Stage::Kind::Pair;
   fragment.set = set;
@@ -261,6 +241,22 @@ std::vector<Lowering::Target> Lowering::neighbour_sums(const Node& node, int set
   for (std::size_t k = 0; k < terms.size(); ++k) fragment.stores.push_back({terms[k], targets[k].first, targets[k].second});
   fragment.description = to_string(node) + " = " + op.formula + " (kernel " + kernel_name(node.kernel) +
                          ", radius " + plan_.fields[node.radius_field].name + ", pair " + node.pair_radius + ")";
+  out.push_back(std::move(fragment));
+  return targets;
+}
+
+std::vector<Lowering::Target> Lowering::into_temporary(const Node& node, Mode mode, int set,
+                                                       const std::string& name, const std::string& what,
+                                                       std::vector<Fragment>& out) {
+  const int temporary = add_temporary(name, field_type(node.type));
+  Fragment fragment;
+  fragment.kind = Stage::Kind::Pointwise;
+  fragment.set = set;
+  const std::vector<Register> value = lower(node, fragment.code, mode, false, set, out);
+  const auto targets = components_of(temporary);
+  for (std::size_t c = 0; c < targets.size(); ++c)
+    fragment.stores.push_back({value[c], targets[c].first, targets[c].second});
+  fragment.description = what + " " + to_string(node) + " -> " + plan_.fields[temporary].name;
   out.push_back(std::move(fragment));
   return targets;
 }

@@ -47,6 +47,11 @@ class Lowering {
   /// The sums of a named operator into `targets` (temporaries when empty): one field per term.
   std::vector<Target> neighbour_sums(const Node& node, int set, std::vector<Target> targets,
                                      std::vector<Fragment>& out);
+  /// A pointwise fragment computing `node` (lowered in `mode`) per particle of `set` into a new
+  /// temporary named after `name`, described as "`what` NODE -> TEMPORARY"; returns the
+  /// temporary's components.
+  std::vector<Target> into_temporary(const Node& node, Mode mode, int set, const std::string& name,
+                                     const std::string& what, std::vector<Fragment>& out);
   int reduction(const Node& node, int set, std::vector<Fragment>& out);
   std::vector<Register> pair_vector(CodeBuilder& code);
   Register distance(CodeBuilder& code);

@@ -181,6 +181,26 @@ void NeighbourSearch::build(const ParticleStore& store, FieldId radius_field,
   has_candidates_ = false;
 }
 
+namespace {
+
+/// The end of a parallel row build, called by every thread of the team. This thread has written
+/// the rows of the particles from `begin` on into `buffer` (`filled` entries) and their lengths
+/// into rows.offsets[i + 1]. Once every thread is done, the lengths become CSR offsets (one
+/// thread), then each thread copies its rows into place.
+void assemble_rows(NeighbourList& rows, const std::vector<std::uint32_t>& buffer, std::size_t filled,
+                   std::size_t real, std::size_t begin) {
+#pragma omp barrier
+#pragma omp single
+  {
+    for (std::size_t i = 0; i < real; ++i) rows.offsets[i + 1] += rows.offsets[i];
+    rows.neighbours.resize(rows.offsets[real]);
+  }
+  if (filled > 0)
+    std::memcpy(rows.neighbours.data() + rows.offsets[begin], buffer.data(), filled * sizeof(std::uint32_t));
+}
+
+}  // namespace
+
 void NeighbourSearch::build_rows(const double* const* coordinates, const double* radius,
                                  std::size_t total, std::size_t real, double skin,
                                  NeighbourList& rows) {
@@ -203,7 +223,6 @@ void NeighbourSearch::build_rows(const double* const* coordinates, const double*
                                       : &scan_neighbours<3>;
   rows.offsets.assign(real + 1, 0);
   if (thread_rows_.size() < static_cast<std::size_t>(threads)) thread_rows_.resize(threads);
-  std::vector<std::size_t> used(threads, 0);
 #pragma omp parallel num_threads(threads)
   {
     const int team = omp_get_num_threads(), me = omp_get_thread_num();
@@ -226,16 +245,7 @@ void NeighbourSearch::build_rows(const double* const* coordinates, const double*
       rows.offsets[i + 1] = found;
       filled += found;
     }
-    used[me] = filled;
-#pragma omp barrier
-#pragma omp single
-    {
-      for (std::size_t i = 0; i < real; ++i) rows.offsets[i + 1] += rows.offsets[i];
-      rows.neighbours.resize(rows.offsets[real]);
-    }
-    if (used[me] > 0)
-      std::memcpy(rows.neighbours.data() + rows.offsets[begin], buffer.data(),
-                  used[me] * sizeof(std::uint32_t));
+    assemble_rows(rows, buffer, filled, real, begin);
   }
 }
 
@@ -360,7 +370,6 @@ void NeighbourSearch::filter_candidates(const ParticleStore& store, const double
   const int threads = thread_count(threads_);
   list_.offsets.assign(real + 1, 0);
   if (thread_rows_.size() < static_cast<std::size_t>(threads)) thread_rows_.resize(threads);
-  std::vector<std::size_t> used(threads, 0);
   const std::uint64_t* offsets = candidates_.offsets.data();
   const std::uint32_t* candidates = candidates_.neighbours.data();
   const int d = dimension_;
@@ -381,16 +390,7 @@ void NeighbourSearch::filter_candidates(const ParticleStore& store, const double
       list_.offsets[i + 1] = found;
       filled += found;
     }
-    used[me] = filled;
-#pragma omp barrier
-#pragma omp single
-    {
-      for (std::size_t i = 0; i < real; ++i) list_.offsets[i + 1] += list_.offsets[i];
-      list_.neighbours.resize(list_.offsets[real]);
-    }
-    if (used[me] > 0)
-      std::memcpy(list_.neighbours.data() + list_.offsets[begin], buffer.data(),
-                  used[me] * sizeof(std::uint32_t));
+    assemble_rows(list_, buffer, filled, real, begin);
   }
 }
 
