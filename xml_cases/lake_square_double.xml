@@ -113,13 +113,15 @@
       <equation field="b">max(sum(V_j*W(R_i)) + sum((z_j - z_i + min(t/ramp, 1)*k_v*wind_speed*((x_j.x - home_x_j)*wx + (x_j.y - home_y_j)*wy)/(g*b_j))*A_j*W(R_i)), b_min)</equation>
       <equation field="A">V/b</equation>
       <equation field="R">min(R0*sqrt(A/A0), R_cap*R0)</equation>
+      <!-- eta here, not in slopes: every pair sum of slopes reads eta_j, so computing it there
+           would split that group into two pair passes. -->
+      <equation field="eta">b + z</equation>
       <until><![CDATA[ max_all(abs(R - R_old)/R) < 1e-4 ]]></until>
     </group>
     <!-- The free-surface gradient, kernel-gradient corrected (Bonet & Lok 1999) and written out
          so that a wall image j can carry its source's eta on along the wall-normal slope
          r(t) k_v |w| (w . d_j) / (g b_j), d_j = x_j - home_j its offset from its source. -->
     <group name="slopes">
-      <equation field="eta">b + z</equation>
       <equation field="S">sum(A_j*W(R_i))</equation>
       <equation field="Mxx">-sum(A_j*gradW(R_i).x*r_ij.x)</equation>
       <equation field="Mxy">-sum(A_j*gradW(R_i).x*r_ij.y)</equation>

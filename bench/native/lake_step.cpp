@@ -43,8 +43,8 @@
 ///
 /// Where the code differs in form (not in result) from the plan: the per-particle values read at
 /// j (s_j, sqrt(g b_j), the grad operands) are computed once per particle, ghosts included, and
-/// the slopes group is one pass over the lists (the plan needs two: eta is written in the group
-/// and read at j, which here is b_j + z_j of the particle or ghost, computed before the pass).
+/// eta = b + z is computed just before the slopes pass (the case computes it at the end of each
+/// depth iteration; the values are the same), so the slopes group is one pass, as in the plan.
 #include "lake_step.hpp"
 
 #include <algorithm>
