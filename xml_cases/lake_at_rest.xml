@@ -6,7 +6,8 @@
      so this case tests exactly what the ellipse runs: the calibrated plan areas, the
      bed-corrected depth summation, the free-surface-difference pressure term (zero for a flat
      surface whatever the bed) and the mirror walls carrying their source's free surface
-     (numerics.md trap 3), and the kernel-sum regularisation -beta g P(S) of the momentum.
+     (numerics.md trap 3), the kernel-sum regularisation -beta g P(S) and the short-range pair repulsion of the
+     momentum, and R following the number density.
      At a wall the free surface of an image is its source's, carried on along the wall-normal
      surface slope that the normal momentum balance demands (v.n = 0 at the wall, so
      g d(eta)/dn = tau.n / b): an image at offset d from its source carries
@@ -38,6 +39,8 @@
     <parameter name="muscl" doc="1: MUSCL-limited pair jumps, 0: plain jumps">1</parameter>
     <parameter name="b_min" doc="depth floor, m">1e-3</parameter>
     <parameter name="R_cap" doc="largest support radius over its initial value">3</parameter>
+    <parameter name="repulsion" doc="short-range pair repulsion coefficient (0: off; without it particles pair up and stick to the walls within hours of circulation)">0.1</parameter>
+    <parameter name="core" doc="range of the repulsion over the local spacing sqrt((A_i + A_j)/2); below 1, so the start lattice feels none of it">0.5</parameter>
     <parameter name="beta" doc="kernel-sum regularisation coefficient (0: off; at 1 the ellipse on a 25 %-jittered lattice is unstable at rest)">3</parameter>
   </parameters>
   <domain lower="-a - 100, -c - 100" upper="a + 100, c + 100"/>
@@ -53,6 +56,8 @@
     <field name="R0" doc="initial support radius 2 hdx dx, m"/>
     <field name="A0" doc="calibrated initial plan area, m^2"/>
     <field name="S" doc="kernel sum of the plan areas (1 after calibration)"/>
+    <field name="nd" doc="number density sum_j W_ij, 1/m^2"/>
+    <field name="nd0" doc="number density of the start lattice, 1/m^2"/>
     <field name="R_old" doc="previous iterate of R, m"/>
     <field name="b_target" doc="still-water depth, m"/>
     <field name="gvx" type="vector" doc="gradient of v.x, 1/s"/>
@@ -97,6 +102,7 @@
     <group name="volumes">
       <equation field="V">b_target*A</equation>
       <equation field="A0">A</equation>
+      <equation field="nd0">sum(W(R_i))</equation>
     </group>
   </initialise>
   <equations>
@@ -106,13 +112,14 @@
       <equation field="home_y">x.y</equation>
       <equation field="z">2e-6*(x.x^2 + (x.y/2)^2) - 2</equation>
     </group>
-    <!-- Depth by summation with the bed correction, and R = R0 sqrt(A/A0) under a cap, iterated
+    <!-- Depth by summation with the bed correction, and R = R0 sqrt(nd0/nd) under a cap, iterated
          together (seed eqs 9-10). -->
     <group name="depth" max_iterations="3">
       <equation field="R_old">R</equation>
+      <equation field="nd">sum(W(R_i))</equation>
       <equation field="b">max(sum(V_j*W(R_i)) + sum((z_j - z_i + min(t/ramp, 1)*k_v*wind_speed*((x_j.x - home_x_j)*wx + (x_j.y - home_y_j)*wy)/(g*b_j))*A_j*W(R_i)), b_min)</equation>
       <equation field="A">V/b</equation>
-      <equation field="R">min(R0*sqrt(A/A0), R_cap*R0)</equation>
+      <equation field="R">min(R0*sqrt(nd0/nd), R_cap*R0)</equation>
       <!-- eta here, not in slopes: every pair sum of slopes reads eta_j, so computing it there
            would split that group into two pair passes. -->
       <equation field="eta">b + z</equation>
@@ -145,6 +152,8 @@
         (v + dt*(
             -g*vec(Myy*ge.x - Mxy*ge.y, Mxx*ge.y - Myx*ge.x)/(Mxx*Myy - Mxy*Myx)
             - beta*g*sum(A_j*0.5*(b_i + b_j)*(S_i + S_j - 2)*gradW(R_i))
+            + repulsion*g*sum(V_j/(0.5*(V_i + V_j))*0.5*(b_i + b_j)/sqrt(0.5*(A_i + A_j))
+                              *max(1 - norm(r_ij)/(core*sqrt(0.5*(A_i + A_j))), 0)^2*r_ij/(norm(r_ij) + 1e-9))
             + min(t/ramp, 1)*k_v*wind_speed*vec(wx, wy)/b
             + dissipation*alpha*sum(
                 V_j/(0.5*(b_i + b_j))*0.5*(sqrt(g*b_i) + sqrt(g*b_j))*0.25*(R_i + R_j)

@@ -9,9 +9,10 @@
 ///              z = 2e-6*(x.x^2 + (x.y/2)^2) - 2
 ///   depth:     (at most max_iterations = 3, until max_all(abs(R - R_old)/R) < 1e-4)
 ///              R_old = R
+///              nd = sum(W(R_i))
 ///              b = max(sum(V_j*W(R_i)) + sum((z_j - z_i + s_j)*A_j*W(R_i)), b_min)
 ///              A = V/b
-///              R = min(R0*sqrt(A/A0), R_cap*R0)
+///              R = min(R0*sqrt(nd0/nd), R_cap*R0)
 ///   slopes:    eta = b + z
 ///              S = sum(A_j*W(R_i))
 ///              Mxx = -sum(A_j*gradW(R_i).x*r_ij.x), Mxy = -sum(A_j*gradW(R_i).x*r_ij.y),
@@ -21,6 +22,9 @@
 ///   momentum:  v = (v + dt*(
 ///                    -g*vec(Myy*ge.x - Mxy*ge.y, Mxx*ge.y - Myx*ge.x)/(Mxx*Myy - Mxy*Myx)
 ///                    - beta*g*sum(A_j*0.5*(b_i + b_j)*(S_i + S_j - 2)*gradW(R_i))
+///                    + repulsion*g*sum(V_j/(0.5*(V_i + V_j))*0.5*(b_i + b_j)/sqrt(0.5*(A_i + A_j))
+///                        *max(1 - norm(r_ij)/(core*sqrt(0.5*(A_i + A_j))), 0)^2
+///                        *r_ij/(norm(r_ij) + 1e-9))
 ///                    + r(t)*k_v*wind_speed*vec(wx, wy)/b
 ///                    + dissipation*alpha*sum(
 ///                        V_j/(0.5*(b_i + b_j))*0.5*(sqrt(g*b_i) + sqrt(g*b_j))*0.25*(R_i + R_j)
@@ -66,6 +70,8 @@ inline double minmod(double a, double b) {
 constexpr double kRadiusTolerance = 1e-4;
 /// The softening of the viscosity's 1/r^2, times (R_i + R_j)^2 (the case's literal).
 constexpr double kSoftening = 0.000625;
+/// The repulsion's guard against r = 0 in r_ij / |r_ij| (the case's literal).
+constexpr double kDirectionGuard = 1e-9;
 
 }  // namespace
 
@@ -85,6 +91,8 @@ NativeLakeStep::NativeLakeStep(CaseHarness& harness)
       depth_floor_(harness.parameter("b_min")),
       radius_cap_(harness.parameter("R_cap")),
       ordering_(harness.parameter("beta")),
+      repulsion_(harness.parameter("repulsion")),
+      core_(harness.parameter("core")),
       max_depth_iterations_(harness.group("depth").max_iterations),
       bed_(harness.field("z")),
       depth_(harness.field("b")),
@@ -94,7 +102,8 @@ NativeLakeStep::NativeLakeStep(CaseHarness& harness)
       area_(harness.field("A")),
       radius_(harness.field("R")),
       initial_radius_(harness.field("R0")),
-      initial_area_(harness.field("A0")),
+      number_density_(harness.field("nd")),
+      initial_number_density_(harness.field("nd0")),
       old_radius_(harness.field("R_old")),
       velocity_x_gradient_(harness.field("gvx")),
       velocity_y_gradient_(harness.field("gvy")),
@@ -130,23 +139,19 @@ void NativeLakeStep::ensure_lists(int threads) {
   lists_valid_ = true;
 }
 
-/// `^` is pow in the case language (muparser's meaning), and glibc's pow(x, 2) is not always
-/// x*x: it differs by one ulp at some positions (e.g. x.y/2 = -537.02472...). Through
-/// eta = b + z, whose values are some 1e-6 of b's, one ulp of z is 1e-11 of eta's scale, so the
-/// bed is computed with pow as the compiled plan computes it. `square_exponent_` is a member so
-/// that GCC does not turn pow(x, 2.0) into x*x.
+/// The compiler lowers x^2 to x*x (src/expr/code_builder.cpp), so the bed is written with x*x.
 void NativeLakeStep::bed(int threads) {
   ParticleStore& store = harness_.store();
   const double *x = store.component(store.position(), 0), *y = store.component(store.position(), 1);
   double *z = store.component(bed_, 0), *home_x = store.component(home_x_, 0),
          *home_y = store.component(home_y_, 0);
-  const double square = square_exponent_;
   const long n = static_cast<long>(store.real_count());
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (long i = 0; i < n; ++i) {
     home_x[i] = x[i];
     home_y[i] = y[i];
-    z[i] = 2e-6 * (std::pow(x[i], square) + std::pow(y[i] / 2.0, square)) - 2.0;
+    const double half_y = y[i] / 2.0;
+    z[i] = 2e-6 * (x[i] * x[i] + half_y * half_y) - 2.0;
   }
 }
 
@@ -177,10 +182,11 @@ double NativeLakeStep::depth_iteration(int threads) {
   const double *z = store.component(bed_, 0), *volume = store.component(volume_, 0),
                *area = store.component(area_, 0),
                *initial_radius = store.component(initial_radius_, 0),
-               *initial_area = store.component(initial_area_, 0);
+               *initial_number_density = store.component(initial_number_density_, 0);
   const double* offset = wall_offset_.data();
   // R and R_old are read at i only: written in place. A and b are read at j: fresh arrays.
-  double *radius = store.component(radius_, 0), *old_radius = store.component(old_radius_, 0);
+  double *radius = store.component(radius_, 0), *old_radius = store.component(old_radius_, 0),
+         *number_density = store.component(number_density_, 0);
   next_area_.resize(store.size());
   next_depth_.resize(store.size());
   double *next_area = next_area_.data(), *next_depth = next_depth_.data();
@@ -192,21 +198,23 @@ double NativeLakeStep::depth_iteration(int threads) {
     const double xi = x[i], yi = y[i], zi = z[i], ri = radius[i];
     const double inverse_radius = 1.0 / ri;
     const double value_scale = kernel::value_scale(inverse_radius);
-    double volume_sum = 0.0, bed_sum = 0.0;
+    double count_sum = 0.0, volume_sum = 0.0, bed_sum = 0.0;
     for (std::uint64_t p = offsets[i]; p < offsets[i + 1]; ++p) {
       const std::uint32_t j = neighbours[p];
       const double dx = xi - x[j], dy = yi - y[j];
       const double distance = std::sqrt(dx * dx + dy * dy);
       const double t = kernel::support_fraction(distance, inverse_radius);
       const double w = value_scale * kernel::value(t, kernel::q_of(distance, inverse_radius));
+      count_sum += w;
       volume_sum += volume[j] * w;
       bed_sum += (z[j] - zi + offset[j]) * area[j] * w;
     }
     const double b = std::max(volume_sum + bed_sum, floor);
     const double a = volume[i] / b;
-    const double r =
-        std::min(initial_radius[i] * std::sqrt(a / initial_area[i]), cap * initial_radius[i]);
+    const double r = std::min(initial_radius[i] * std::sqrt(initial_number_density[i] / count_sum),
+                              cap * initial_radius[i]);
     old_radius[i] = ri;
+    number_density[i] = count_sum;
     next_depth[i] = b;
     next_area[i] = a;
     radius[i] = r;
@@ -341,27 +349,37 @@ void NativeLakeStep::momentum_and_move(int threads) {
   const double wind_factor =
       std::min(harness_.time() / ramp_, 1.0) * wind_coefficient_ * wind_speed_;
   const double wind_x = wind_factor * wind_x_, wind_y = wind_factor * wind_y_;
-  const double viscosity = dissipation_ * alpha_, ordering = ordering_ * g_;
+  const double viscosity = dissipation_ * alpha_, ordering = ordering_ * g_,
+               repulsion = repulsion_ * g_, core = core_;
   const double friction = dt * g * (manning_ * manning_);
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (long i = 0; i < n; ++i) {
     const double xi = x[i], yi = y[i], bi = b[i], vxi = vx[i], vyi = vy[i], ri = radius[i],
-                 ci = celerity[i], si = kernel_sum[i];
+                 ci = celerity[i], si = kernel_sum[i], volume_i = volume[i], area_i = area[i];
     const double gxx = gvx_x[i], gxy = gvx_y[i], gyx = gvy_x[i], gyy = gvy_y[i];
     const double inverse_radius = 1.0 / ri;
     const double gradient_scale = kernel::gradient_scale(inverse_radius);
     double order_x = 0.0, order_y = 0.0;      // the kernel-sum regularisation sum
+    double repel_x = 0.0, repel_y = 0.0;      // the short-range repulsion sum
     double viscous_x = 0.0, viscous_y = 0.0;  // the dissipation sum
     for (std::uint64_t p = offsets[i]; p < offsets[i + 1]; ++p) {
       const std::uint32_t j = neighbours[p];
       const double rx = xi - x[j], ry = yi - y[j];
       const double squared = rx * rx + ry * ry;
-      const double t = kernel::support_fraction(std::sqrt(squared), inverse_radius);
+      const double distance = std::sqrt(squared);
+      const double t = kernel::support_fraction(distance, inverse_radius);
       const double factor = gradient_scale * kernel::gradient_over_q(t);
       const double gradient_x = factor * rx, gradient_y = factor * ry;
       const double order = area[j] * 0.5 * (bi + b[j]) * (si + kernel_sum[j] - 2.0);
       order_x += order * gradient_x;
       order_y += order * gradient_y;
+      const double spacing = std::sqrt(0.5 * (area_i + area[j]));
+      const double overlap = std::max(1.0 - distance / (core * spacing), 0.0);
+      const double repel = volume[j] / (0.5 * (volume_i + volume[j])) * 0.5 * (bi + b[j]) /
+                           spacing * (overlap * overlap);
+      const double guarded = distance + kDirectionGuard;
+      repel_x += repel * rx / guarded;
+      repel_y += repel * ry / guarded;
       const double approach = (vxi - vx[j]) * rx + (vyi - vy[j]) * ry;
       const double jump_i = rx * (gxx * rx + gxy * ry) + ry * (gyx * rx + gyy * ry);
       const double jump_j =
@@ -379,8 +397,10 @@ void NativeLakeStep::momentum_and_move(int threads) {
     const double determinant = m_xx[i] * m_yy[i] - m_xy[i] * m_yx[i];
     const double surface_x = -g * (m_yy[i] * ge_x[i] - m_xy[i] * ge_y[i]) / determinant;
     const double surface_y = -g * (m_xx[i] * ge_y[i] - m_yx[i] * ge_x[i]) / determinant;
-    const double force_x = surface_x - ordering * order_x + wind_x / bi + viscosity * viscous_x;
-    const double force_y = surface_y - ordering * order_y + wind_y / bi + viscosity * viscous_y;
+    const double force_x = surface_x - ordering * order_x + repulsion * repel_x + wind_x / bi +
+                           viscosity * viscous_x;
+    const double force_y = surface_y - ordering * order_y + repulsion * repel_y + wind_y / bi +
+                           viscosity * viscous_y;
     const double denominator =
         1.0 + friction * std::sqrt(vxi * vxi + vyi * vyi) / std::pow(bi, 4.0 / 3.0);
     const double next_x = (vxi + dt * force_x) / denominator;

@@ -50,12 +50,11 @@ class NativeLakeStep {
   int depth_iterations_ = 0;
   // Case parameters.
   double g_, manning_, wind_x_, wind_y_, ramp_, wind_coefficient_, wind_speed_, alpha_,
-      dissipation_, muscl_, depth_floor_, radius_cap_, ordering_;
+      dissipation_, muscl_, depth_floor_, radius_cap_, ordering_, repulsion_, core_;
   int max_depth_iterations_;
-  double square_exponent_ = 2.0;  ///< the bed's x^2 (see bed())
   // Store fields.
   FieldId bed_, depth_, surface_, velocity_, volume_, area_, radius_, initial_radius_,
-      initial_area_, old_radius_, velocity_x_gradient_, velocity_y_gradient_, home_x_, home_y_,
+      number_density_, initial_number_density_, old_radius_, velocity_x_gradient_, velocity_y_gradient_, home_x_, home_y_,
       kernel_sum_, m_xx_, m_xy_, m_yx_, m_yy_, surface_gradient_;
   // Fresh arrays for what a pass writes while other particles read it at j, and per-particle
   // values of j hoisted out of the pair loops (ghosts included).

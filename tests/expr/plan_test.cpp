@@ -162,6 +162,28 @@ TEST(Plan, ParametersAndConstantsAreFolded) {
   EXPECT_EQ(count_ops(stage, OpCode::Sin), 0);
 }
 
+TEST(Plan, SquareLowersToOneMultiplyAndOtherPowersStayPow) {
+  Model model = make_model({"a"});
+  model.groups.push_back(make_group({"d(a)/dt = (a + 1)^2 - a^3"}));
+  const plan::Plan plan = compile_or_fail(model);
+  int multiplies = 0, powers = 0;
+  for (const Stage& stage : plan.groups[0].body.stages) {
+    multiplies += count_ops(stage, OpCode::Multiply);
+    powers += count_ops(stage, OpCode::Power);
+  }
+  EXPECT_EQ(multiplies, 1) << plan.describe();  // (a + 1) * (a + 1), the sum computed once
+  EXPECT_EQ(powers, 1) << plan.describe();      // a^3
+}
+
+TEST(Plan, SquareOfAConstantFoldsToItsProduct) {
+  Model model = make_model({"a"});
+  model.groups.push_back(make_group({"d(a)/dt = 0.1^2"}));
+  const plan::Plan plan = compile_or_fail(model);
+  const Stage& stage = plan.groups[0].body.stages.at(0);
+  ASSERT_EQ(stage.code.size(), 1u) << plan.describe();
+  EXPECT_EQ(stage.code[0].value, 0.1 * 0.1);
+}
+
 TEST(Plan, MinmodOfConstantsFoldsToTheLimiterValue) {
   Model model = make_model({"a"});
   model.groups.push_back(make_group({"d(a)/dt = minmod(2, 3) + minmod(-2, -0.5) + minmod(1, -1)"}));
