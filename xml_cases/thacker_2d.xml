@@ -7,25 +7,36 @@
      frequency omega = sqrt(2 g h0) / a, at the uniform velocity
      amplitude * omega (-sin(omega t), cos(omega t)). At t = 0 the lens is centred at
      (L/2 + amplitude, L/2). Checked in tests/swe/thacker_test.cpp (docs/validation.md).
-     The model is the lakes' (numerics.md "The model") without wind and friction:
-       depth       b_i = sum_j V_j W_ij + sum_j (z_j - z_i) A_j W_ij   (Xia et al. 2013; z up)
-       radius      R_i = R0 sqrt(A_i / A0_i), A_i = V_i / b_i, iterated with b, capped at R_cap R0,
-                   b floored at b0 / R_cap^2 (b0 the particle's initial depth, so A <= R_cap^2 A0:
+     The model is the lakes' (numerics.md "The model") without wind, friction and walls:
+       depth       b_i = sum_j V_j W_ij + sum_j (z_j - z_i) A_j W_ij   (Xia et al. 2013; z up),
+                   floored at b0 / R_cap^2 (b0 the particle's initial depth, so A <= R_cap^2 A0:
                    the floor of the shoreline particles, whose summed depth can fall to 0)
-       momentum    dv/dt = -g grad(eta) + D(v)   (free-surface difference, MUSCL-limited viscosity;
-                                                  the kernel-gradient-corrected form is unstable
-                                                  at the shoreline, where the correction matrix of
-                                                  the few wet neighbours is near singular)
+       radius      R_i = R0 sqrt(nd0_i / nd_i), nd_i = sum_j W_ij the number density (nd0_i its
+                   value at t = 0), iterated with b, capped at R_cap R0 (Hopkins 2013: R follows
+                   the spacing of the neighbours, not the particle's own area V_i / b_i, which
+                   the floor inflates at the shoreline)
+       momentum    dv/dt = -g M_i^-1 sum_j A_j (eta_j - eta_i) gradW_ij + D(v)
+                   (free-surface difference with the kernel-gradient correction of Bonet & Lok
+                   1999, M_i = -sum_j A_j gradW_ij (x) r_ij, exact for the planar surface of the
+                   exact solution, also at the shoreline where the kernel is cut off; where M_i
+                   is near singular, det M_i < det_min (1 on the full lattice: a thin particle
+                   with few neighbours, or none), -g grad(z), the slope a film of vanishing depth
+                   slides down; D(v) the MUSCL-limited viscosity)
        positions   dx/dt = v                      (symplectic Euler, seed eq. 16)
-     No walls: the particles carry the shoreline. The domain is large because a few thin
-     shoreline particles (depth below 1 % of h0) detach and run up the bowl (numerics.md trap 4,
-     in 2D); docs/validation.md reports them. Run: seiche run xml_cases/thacker_2d.xml -->
+     No walls: the particles carry the shoreline. With the plain difference the shoreline
+     particles feel only part of the surface slope (their kernel is cut off), and a lone particle
+     none, so about 4 % of them, thin (depth below 1 % of h0), detached and ran up the bowl, 8 m
+     out (numerics.md trap 4, in 2D; docs/validation.md); now none goes beyond about 1.6 m of the
+     bowl's centre (the exact shoreline reaches 1.5 m). The domain keeps a wide margin: a
+     particle outside it ends the run, and a rare thin particle is still kicked out in variants of
+     the case (to 1.8 m at cfl = 0.6, to 9 m without the viscosity).
+     Run: seiche run xml_cases/thacker_2d.xml -->
 <case dimension="2">
   <parameters>
     <parameter name="a" doc="radius of the bowl at z = 0 (and of the shoreline), m">1</parameter>
     <parameter name="h0" doc="depth of the bowl's centre, m">0.1</parameter>
     <parameter name="amplitude" doc="radius of the circle the lens's centre moves on, m">0.5</parameter>
-    <parameter name="L" doc="side of the square domain, m">4</parameter>
+    <parameter name="L" doc="side of SWASHES' square domain (the bowl's centre is (L/2, L/2)), m">4</parameter>
     <parameter name="g" doc="gravity, m/s^2">9.81</parameter>
     <parameter name="omega" doc="angular frequency sqrt(2 g h0) / a, 1/s">sqrt(2*g*h0)/a</parameter>
     <parameter name="period" doc="2 pi / omega, s">2*4*atan(1)/omega</parameter>
@@ -38,6 +49,7 @@
     <parameter name="dissipation" doc="1: artificial viscosity on, 0: off">1</parameter>
     <parameter name="muscl" doc="1: MUSCL-limited pair jumps, 0: plain jumps">1</parameter>
     <parameter name="R_cap" doc="largest support radius over R0">3</parameter>
+    <parameter name="det_min" doc="smallest det of the correction matrix M (1 on the full lattice) for which the corrected surface gradient is used; below it the bed slope">0.2</parameter>
   </parameters>
   <domain lower="-2*L, -2*L" upper="3*L, 3*L"/>
   <sph kernel="wendland_c2" radius="R" volume="A" pair="i"/>
@@ -56,6 +68,14 @@
     <field name="b_target" doc="exact initial depth b0, m"/>
     <field name="gvx" type="vector" doc="gradient of v.x, 1/s"/>
     <field name="gvy" type="vector" doc="gradient of v.y, 1/s"/>
+    <field name="grad_z" type="vector" doc="bed slope, the exact gradient of z"/>
+    <field name="nd" doc="number density sum_j W_ij, 1/m^2"/>
+    <field name="nd0" doc="number density at t = 0, 1/m^2"/>
+    <field name="Mxx" doc="kernel-gradient correction matrix M = -sum_j A_j gradW_ij (x) r_ij, xx"/>
+    <field name="Mxy" doc="M, xy"/>
+    <field name="Myx" doc="M, yx"/>
+    <field name="Myy" doc="M, yy"/>
+    <field name="ge" type="vector" doc="plain free-surface gradient sum_j A_j (eta_j - eta_i) gradW_ij (dimensionless)"/>
   </fields>
   <particles name="water" spacing="dx">
     <ellipse centre="L/2 + amplitude, L/2" semi_axes="a, a"/>
@@ -71,7 +91,7 @@
   <initialise>
     <!-- Kernel-sum bias (numerics.md trap 2): one factor for the lattice, its interior value
          (the largest: at the shoreline the kernel is cut off, and the edge must stay an edge);
-         then V = b A. -->
+         then V = b A, and the number density the radius is measured against. -->
     <group name="calibrate">
       <equation field="S">sum(A_j*W(R_i))</equation>
       <equation field="A">A/max_all(S)</equation>
@@ -79,28 +99,47 @@
     <group name="volumes">
       <equation field="V">b_target*A</equation>
       <equation field="A0">A</equation>
+      <equation field="nd0">sum(W(R_i))</equation>
     </group>
   </initialise>
   <equations>
     <!-- The bed under each particle where it is now (the particles move over the bed). -->
     <group name="bed">
       <equation field="z">-h0*(1 - ((x.x - L/2)^2 + (x.y - L/2)^2)/a^2)</equation>
+      <equation field="grad_z">vec(2*h0*(x.x - L/2)/a^2, 2*h0*(x.y - L/2)/a^2)</equation>
     </group>
+    <!-- Depth by summation with the bed correction, and R = R0 sqrt(nd0/nd) under a cap, iterated
+         together (seed eqs 9-10). -->
     <group name="depth" max_iterations="3">
       <equation field="R_old">R</equation>
+      <equation field="nd">sum(W(R_i))</equation>
       <equation field="b">max(sum(V_j*W(R_i)) + sum((z_j - z_i)*A_j*W(R_i)), b_target/R_cap^2)</equation>
       <equation field="A">V/b</equation>
-      <equation field="R">min(max(R0*sqrt(A/A0), R0), R_cap*R0)</equation>
+      <equation field="R">min(R0*sqrt(nd0/nd), R_cap*R0)</equation>
+      <!-- eta here, not in slopes: every pair sum of slopes reads eta_j, so computing it there
+           would split that group into two pair passes. -->
+      <equation field="eta">b + z</equation>
       <until><![CDATA[ max_all(abs(R - R_old)/R) < 1e-4 ]]></until>
     </group>
+    <!-- The free-surface gradient and the correction matrix (Bonet & Lok 1999) written out, so
+         that the momentum can test M before it inverts it. -->
     <group name="slopes">
-      <equation field="eta">b + z</equation>
+      <equation field="Mxx">-sum(A_j*gradW(R_i).x*r_ij.x)</equation>
+      <equation field="Mxy">-sum(A_j*gradW(R_i).x*r_ij.y)</equation>
+      <equation field="Myx">-sum(A_j*gradW(R_i).y*r_ij.x)</equation>
+      <equation field="Myy">-sum(A_j*gradW(R_i).y*r_ij.y)</equation>
+      <equation field="ge">sum(A_j*(eta_j - eta_i)*gradW(R_i))</equation>
       <equation field="gvx">grad(v.x)</equation>
       <equation field="gvy">grad(v.y)</equation>
     </group>
+    <!-- Momentum: the corrected free-surface gradient M^-1 ge (Cramer's rule), the bed slope where
+         det M < det_min; the viscosity of dam_break_1d.xml (alpha c_ij h_ij (V_j / b_ij) mu_ij
+         gradW_ij on the MUSCL-reconstructed jump). -->
     <group name="momentum">
       <rate field="v"><![CDATA[
-        -g*grad(eta)
+        -g*(Mxx*Myy - Mxy*Myx >= det_min
+            ? vec(Myy*ge.x - Mxy*ge.y, Mxx*ge.y - Myx*ge.x)/(Mxx*Myy - Mxy*Myx)
+            : grad_z)
         + dissipation*alpha*sum(
             V_j/(0.5*(b_i + b_j))*0.5*(sqrt(g*b_i) + sqrt(g*b_j))*0.25*(R_i + R_j)
             *min(dot(v_i - v_j, r_ij)

@@ -3,17 +3,16 @@
 // h0 = 0.1 m, amplitude 0.5 m, bowl centre (2, 2)), over one period at the case's 8 frames.
 //
 // The shoreline of the exact solution is a circle of radius a about the lens centre
-// c(t) = (2, 2) + amplitude (cos omega t, sin omega t). From the particles (their volumes, which
-// weight out the few thin particles that detach at the shoreline):
+// c(t) = (2, 2) + amplitude (cos omega t, sin omega t). From the particles (weighted by their
+// volumes, so that the thin shoreline particles count for the little water they carry):
 // - the lens centre: the volume-weighted centroid of the water;
 // - the shoreline radius implied by the volume distribution: the exact lens holds the volume
 //   fraction 1 - (1 - r^2/a^2)^2 within r of its centre, half of it within r = a sqrt(1 - 1/sqrt 2),
 //   so a_est = r_half / sqrt(1 - 1/sqrt 2), r_half the volume-weighted median distance from the
 //   centroid;
 // - the volume fraction outside the exact wet disc (0 for the exact solution).
-// Reported at every frame; centre and radius errors asserted below a tenth of a. The volume
-// outside the disc is asserted below 2 % in a test that is disabled while it fails (4.1 % at one
-// period; docs/validation.md): enable it with --gtest_also_run_disabled_tests.
+// Reported at every frame; centre and radius errors asserted below a tenth of a, the volume
+// outside the exact disc below 2 % (docs/validation.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -130,8 +129,7 @@ TEST(SweThacker2d, ShorelineCentreAndRadiusWithinATenthOfTheRadiusOverOnePeriod)
   }
 }
 
-// Fails today (up to 4.1 %): a few thin shoreline particles run up the bowl (docs/validation.md).
-TEST(SweThacker2d, DISABLED_VolumeOutsideTheExactShorelineBelowTwoPercentOverOnePeriod) {
+TEST(SweThacker2d, VolumeOutsideTheExactShorelineBelowTwoPercentOverOnePeriod) {
   const auto& figures = thacker_figures();
   ASSERT_EQ(figures.size(), 8u);
   for (std::size_t k = 0; k < figures.size(); ++k)
