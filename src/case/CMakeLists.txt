@@ -7,6 +7,7 @@ add_library(seiche_case
   particle_memory.cpp
   read_declarations.cpp
   read_groups.cpp
+  read_limits.cpp
   read_output.cpp
   read_parameters.cpp
   read_particles.cpp

@@ -118,6 +118,7 @@ std::optional<Model> read_case_text(const std::string& text, const std::string& 
   case_reader::read_boundaries(root, context, model);
   case_reader::read_groups(root, context, model);
   case_reader::read_integrator_and_output(root, context, model);
+  case_reader::read_limits(root, context, model);
   if (diagnostics.error_count() > errors_before) return std::nullopt;
 
   check_sets_not_empty(model, diagnostics);

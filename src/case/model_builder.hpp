@@ -24,6 +24,8 @@ void read_boundaries(const Element* root, CaseContext& context, Model& model);
 void read_groups(const Element* root, CaseContext& context, Model& model);
 /// <integrator>, <output>, <probe>, <transect>, <diagnostic> (read_output.cpp).
 void read_integrator_and_output(const Element* root, CaseContext& context, Model& model);
+/// <limit>: bounds on fields, checked after every step (read_limits.cpp).
+void read_limits(const Element* root, CaseContext& context, Model& model);
 
 /// Checks that `name` (from attribute `attribute` of `element`) is a declared field, or `x` when
 /// `allow_position`; reports an error with a "did you mean" otherwise.

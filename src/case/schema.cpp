@@ -156,6 +156,12 @@ std::vector<ElementSchema> make_elements() {
       {"diagnostic", {"case"}, Occurs::Many, "", Content::Expression,
        "An extra column of diagnostics.csv: a scalar expression of global reductions.",
        {required("name", T::Name, "The column's name (unique; not a built-in column).")}},
+      {"limit", {"case"}, Occurs::Many, "", Content::Empty,
+       "A bound on a field, checked after every step: a particle outside it stops the run as a "
+       "numerical failure (exit code 3) and the last good state is written.",
+       {required("field", T::Name, "The declared field (or `x`) it bounds; for a vector field, its norm."),
+        optional("min", T::Number, "", "The lowest value allowed (at least one of min and max)."),
+        optional("max", T::Number, "", "The highest value allowed (greater than min).")}},
   };
 }
 

@@ -131,6 +131,9 @@ class ModelCompiler {
     std::set<int> core_roots{0};
     for (const plan::GroupPlan& group : plan_.groups)
       for (const auto& [field, rate] : group.rates) core_roots.insert(rate);
+    // A field with a <limit> is checked after every step, so it is computed every step.
+    for (const FieldLimit& limit : model_.limits)
+      if (const int field = plan_.find_field(limit.field); field >= 0) core_roots.insert(field);
     std::set<int> output_roots = core_roots;
     for (std::size_t k = 0; k < plan_.fields.size(); ++k)
       if (plan_.fields[k].written_to_output) output_roots.insert(static_cast<int>(k));

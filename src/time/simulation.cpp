@@ -139,6 +139,18 @@ bool Simulation::set_up(DiagnosticSink& diagnostics) {
         state_fields_.push_back(id);
     }
 
+  for (const FieldLimit& limit : model_.limits) {
+    FieldBound bound;
+    bound.field = limit.field == "x" ? store_->position() : field(limit.field);
+    if (limit.min) bound.lower = *limit.min;
+    if (limit.max) bound.upper = *limit.max;
+    if (bound.field < 0) {
+      diagnostics.error(limit.where, "field '" + limit.field + "' of <limit> is not a field of the run");
+      return false;
+    }
+    limits_.push_back(bound);
+  }
+
   try {
     output_ = std::make_unique<RunOutput>(model_, plan_, *store_, *executor_,
                                           options_.output_directory, frames_written);
@@ -265,7 +277,7 @@ RunResult Simulation::run(RunObserver* observer) {
       note_capped_groups(observer);
       new_time = landed.lands ? target : time_ + dt;
       failure = find_numerical_failure(*store_, state_fields_, model_.domain_lower,
-                                       model_.domain_upper);
+                                       model_.domain_upper, limits_);
       if (failure) problem = describe(*failure, step_ + 1, new_time, model_.dimension);
     }
     if (!problem.empty()) {

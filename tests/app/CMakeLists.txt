@@ -4,3 +4,7 @@ seiche_add_test(app_cli_test SOURCES cli_test.cpp LIBS seiche_io)
 add_dependencies(app_cli_test seiche)
 seiche_add_test(app_shipped_cases_smoke_test SOURCES shipped_cases_smoke_test.cpp LIBS seiche_io)
 add_dependencies(app_shipped_cases_smoke_test seiche)
+# A case's <limit> through the binary (exit code 3, the message, the last good frame).
+seiche_add_test(app_limit_run_test SOURCES limit_run_test.cpp ../errors/seiche_process.cpp
+  LIBS seiche_swe_test_run)
+add_dependencies(app_limit_run_test seiche)

@@ -135,6 +135,15 @@ const std::vector<BadInput>& bad_inputs() {
        {"bad.xml:22: error: attribute 'end_time' of <integrator>: the value is not finite (inf;", "^ column 51"}},
       {"SetDivisionByZero", {}, "--set k=1/0",
        {"command line:1: error: parameter 'k': the value is not finite (inf;"}},
+      // A case's <limit>s (docs/case-format.md): a declared field and a finite bound, min < max.
+      {"UnknownFieldOfLimit", {{"</case>", "  <limit field=\"qq\" max=\"1\"/>\n</case>"}}, "",
+       {"bad.xml:26: error: unknown field 'qq' in attribute 'field' of <limit>; did you mean 'q'?", "^ column 17"}},
+      {"LimitWithoutBound", {{"</case>", "  <limit field=\"q\"/>\n</case>"}}, "",
+       {"bad.xml:26: error: <limit> needs attribute 'min' or 'max' (or both)"}},
+      {"LimitMinNotBelowMax", {{"</case>", "  <limit field=\"q\" min=\"k\" max=\"1\"/>\n</case>"}}, "",
+       {"bad.xml:26: error: attribute 'min' of <limit> is 2, not below its 'max' 1", "^ column 25"}},
+      {"LimitDivisionByZero", {{"</case>", "  <limit field=\"v\" max=\"1/(k-2)\"/>\n</case>"}}, "",
+       {"bad.xml:26: error: attribute 'max' of <limit>: the value is not finite (inf;", "^ column 25"}},
       // Empty particle sets, and none at all.
       {"EmptyBox", {{"<box lower=\"-L/2\" upper=\"L/2\"/>", "<box lower=\"0.1\" upper=\"0.2\"/>"}}, "",
        {"bad.xml:13: error: particle set 'water' is empty: no point of its square lattice (spacing 0.25) lies "

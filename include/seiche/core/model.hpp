@@ -116,6 +116,15 @@ struct DiagnosticColumn {
   SourceLocation where;
 };
 
+/// A bound on a field, checked after every step (`<limit>`): a real particle whose value (for a
+/// vector field, whose norm |v|) is above `max` or below `min` is a numerical failure (exit code
+/// 3). At least one bound is given; min < max when both are.
+struct FieldLimit {
+  std::string field;  ///< a declared field, or "x"
+  std::optional<double> min, max;
+  SourceLocation where;
+};
+
 struct Output {
   int frames = 10;  ///< output frames after the initial one, evenly spaced to end_time
   std::vector<std::string> fields;  ///< empty: the default set (every declared field)
@@ -139,6 +148,7 @@ struct Model {
   Output output;
   std::vector<Probe> probes;
   std::vector<DiagnosticColumn> diagnostics;
+  std::vector<FieldLimit> limits;
 
   const Parameter* find_parameter(const std::string& name) const;
   const FieldDecl* find_field(const std::string& name) const;

@@ -1,10 +1,13 @@
 #pragma once
 /// \file
 /// \brief The once-per-step check for a numerical failure (product.md exit code 3): a non-finite
-/// value in a state field (the position and every field the integrator advances) or a particle
-/// outside the domain box. One pass over those arrays: cheap next to a neighbour pass.
+/// value in a state field (the position and every field the integrator advances), a particle
+/// outside the domain box, or a value outside a case's `<limit>` (the value of a scalar field, the
+/// norm of a vector field). One pass over each of those arrays, no allocation: cheap next to a
+/// neighbour pass.
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,7 +17,7 @@
 namespace seiche::time {
 
 struct NumericalFailure {
-  std::string what;   ///< "is not finite" or "left the domain"
+  std::string what;   ///< "is not finite", "left the domain", "is above its limit 5 (|v| = 17.3)"
   std::string field;  ///< the field's name ("x" for the domain test)
   std::uint64_t particle_id = 0;
   std::array<double, 3> position{0, 0, 0};
@@ -27,6 +30,27 @@ std::optional<NumericalFailure> find_numerical_failure(const ParticleStore& stor
                                                        const std::vector<FieldId>& state_fields,
                                                        const std::array<double, 3>& domain_lower,
                                                        const std::array<double, 3>& domain_upper);
+
+/// A case's `<limit>` on one store field: every real particle's value (a vector's norm |v|) must
+/// lie in [lower, upper]. An infinite bound is no bound (a NaN still fails it).
+struct FieldBound {
+  FieldId field = -1;
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+};
+
+/// \brief The same checks, then every limit in the order given: the first particle of the first
+/// limit it breaks (a value above `upper`, below `lower`, or not a number).
+std::optional<NumericalFailure> find_numerical_failure(const ParticleStore& store,
+                                                       const std::vector<FieldId>& state_fields,
+                                                       const std::array<double, 3>& domain_lower,
+                                                       const std::array<double, 3>& domain_upper,
+                                                       const std::vector<FieldBound>& limits);
+
+/// \brief The first real particle outside one of `limits`, limits taken in order; nullopt when
+/// every particle is within all of them.
+std::optional<NumericalFailure> find_limit_violation(const ParticleStore& store,
+                                                     const std::vector<FieldBound>& limits);
 
 /// \brief "step 12, t = 0.5: field 'v' is not finite at particle id 7, position (1, 2)".
 std::string describe(const NumericalFailure& failure, std::uint64_t step, double time,

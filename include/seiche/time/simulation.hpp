@@ -120,6 +120,7 @@ class Simulation {
   std::unique_ptr<RunOutput> output_;
   std::unique_ptr<io::RunLog> log_;
   std::vector<FieldId> state_fields_;
+  std::vector<FieldBound> limits_;  ///< the case's <limit>s, checked after every step
   double time_ = 0.0;
   double dt_ = 0.0;
   std::uint64_t step_ = 0;
