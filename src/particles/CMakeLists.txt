@@ -8,6 +8,7 @@ add_library(seiche_particles
   kernel_quintic_spline.cpp
   particle_store.cpp
   cell_grid.cpp
+  candidate_scan.cpp
   neighbour_search.cpp
   ellipse_geometry.cpp
   boundary.cpp
@@ -22,3 +23,8 @@ target_link_libraries(seiche_particles PUBLIC seiche_core OpenMP::OpenMP_CXX)
 set_source_files_properties(
   kernel_wendland_c2.cpp kernel_wendland_c4.cpp kernel_cubic_spline.cpp kernel_quintic_spline.cpp
   PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+# The pair rule dx*dx + dy*dy < R^2 must round the same in the scalar and the AVX-512 candidate
+# selection, in the filter of the skin and in every build (also -march=native, where GCC would
+# otherwise fuse a multiply-add and move pairs across the boundary): no contraction there.
+set_source_files_properties(candidate_scan.cpp neighbour_search.cpp
+  PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -1,11 +1,15 @@
 /// \file
 /// \brief Neighbour lists by cell-linked search: all particles (real and ghost) are counting-
 /// sorted into cells max R wide, positions and radii are gathered in cell order, and each real
-/// particle scans the 3^d cells around its own (in 2D: three contiguous runs of three cells).
-/// Rows are written per thread, sorted by j (insertion sort: the runs arrive nearly sorted once
-/// the store is sorted by cell), then concatenated into the CSR list. Candidate lists (the skin)
-/// are built the same way with the reach widened by the skin, and filtered into exact lists.
+/// particle scans the 3^d cells around its own (in 2D: three contiguous runs of three cells)
+/// with the vectorised selection of candidate_scan.hpp. Rows are written per thread (thread 0
+/// straight into the list), sorted by j (insertion sort, skipped when the candidates came in
+/// increasing j, as they do in a store sorted by cell), then concatenated into the CSR list.
+/// Candidate lists (the skin) are built the same way with the reach widened by the skin, and
+/// filtered into exact lists.
 #include "seiche/particles/neighbour_search.hpp"
+
+#include "candidate_scan.hpp"
 
 #include <omp.h>
 
@@ -84,7 +88,8 @@ double largest(const double* values, std::size_t count) {
 }
 
 /// The squared distance of `point` to point k of `coordinates`, summed axis by axis in this
-/// order (one definition, so the list build and the candidate filter round alike).
+/// order: the same operations as candidate_scan's selection, so the list build and the candidate
+/// filter round alike (both files are compiled with -ffp-contract=off).
 template <int D, typename Coordinates>
 inline double squared_distance_to(const double* point, const Coordinates& coordinates,
                                   std::size_t k) {
@@ -101,56 +106,40 @@ inline double squared_distance_to(const double* point, const Coordinates& coordi
   return squared;
 }
 
-/// The candidate rule: within max(R_i, R_j) + skin. With skin = 0 this is `within_support`
-/// exactly (x + 0 == x), which `build` relies on.
-inline bool within_reach(double squared_distance, double radius_i, double radius_j, double skin) {
-  return within_support(squared_distance, radius_i + skin, radius_j + skin);
-}
+/// The runs of points (contiguous in cell order) a particle in `cell` scans: the 3^(d-1) rows of
+/// three adjacent cells around it (cells along axis 0 are contiguous), clipped to the grid.
+struct CandidateRuns {
+  std::uint32_t begin[9], end[9];
+  int count = 0;
+  std::size_t total() const {
+    std::size_t sum = 0;
+    for (int r = 0; r < count; ++r) sum += end[r] - begin[r];
+    return sum;
+  }
+};
 
-/// Scans the cells around particle i and appends to `row` every j within reach; returns the
-/// number appended. `row` must have room for every candidate.
-template <int D>
-std::size_t scan_neighbours(const CellGrid& grid, std::uint32_t cell, const double* point,
-                            double radius, const std::vector<double>* coordinates,
-                            const double* radii, const std::uint32_t* sorted, double skin,
-                            std::uint32_t* row) {
+CandidateRuns candidate_runs(const CellGrid& grid, std::uint32_t cell) {
   const int nx = grid.cells_along(0), ny = grid.cells_along(1), nz = grid.cells_along(2);
   const int cx = static_cast<int>(cell % nx);
   const int cy = static_cast<int>((cell / nx) % ny);
   const int cz = static_cast<int>(cell / (static_cast<std::size_t>(nx) * ny));
   const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, nx - 1);
   const std::uint32_t* start = grid.cell_starts().data();
-  std::size_t found = 0;
-  for (int z = (D == 3 ? std::max(cz - 1, 0) : 0); z <= (D == 3 ? std::min(cz + 1, nz - 1) : 0);
-       ++z) {
-    for (int y = (D >= 2 ? std::max(cy - 1, 0) : 0); y <= (D >= 2 ? std::min(cy + 1, ny - 1) : 0);
-         ++y) {
-      const std::size_t base = (static_cast<std::size_t>(z) * ny + y) * nx;
-      const std::uint32_t begin = start[base + x0], end = start[base + x1 + 1];
-      for (std::uint32_t k = begin; k < end; ++k) {
-        const double squared = squared_distance_to<D>(point, coordinates, k);
-        row[found] = sorted[k];
-        found += within_reach(squared, radius, radii[k], skin) ? 1 : 0;
-      }
-    }
-  }
-  return found;
-}
-
-/// An upper bound on the candidates of a particle in `cell`: the points of the 3^d cells around.
-std::size_t candidate_bound(const CellGrid& grid, std::uint32_t cell) {
-  const int nx = grid.cells_along(0), ny = grid.cells_along(1), nz = grid.cells_along(2);
-  const int cx = static_cast<int>(cell % nx);
-  const int cy = static_cast<int>((cell / nx) % ny);
-  const int cz = static_cast<int>(cell / (static_cast<std::size_t>(nx) * ny));
-  const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, nx - 1);
-  std::size_t total = 0;
+  CandidateRuns runs;
   for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, nz - 1); ++z)
     for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ny - 1); ++y) {
       const std::size_t base = (static_cast<std::size_t>(z) * ny + y) * nx;
-      total += grid.cell_start(base + x1 + 1) - grid.cell_start(base + x0);
+      runs.begin[runs.count] = start[base + x0];
+      runs.end[runs.count] = start[base + x1 + 1];
+      ++runs.count;
     }
-  return total;
+  return runs;
+}
+
+/// Grows `buffer` so that it holds at least `needed` entries (doubling, so a build grows it a
+/// few times at most; a rebuild of a similar list does not grow it at all).
+void ensure_room(std::vector<std::uint32_t>& buffer, std::size_t needed) {
+  if (needed > buffer.size()) buffer.resize(std::max(2 * buffer.size(), needed + 4096));
 }
 
 }  // namespace
@@ -183,20 +172,25 @@ void NeighbourSearch::build(const ParticleStore& store, FieldId radius_field,
 
 namespace {
 
-/// The end of a parallel row build, called by every thread of the team. This thread has written
-/// the rows of the particles from `begin` on into `buffer` (`filled` entries) and their lengths
-/// into rows.offsets[i + 1]. Once every thread is done, the lengths become CSR offsets (one
-/// thread), then each thread copies its rows into place.
-void assemble_rows(NeighbourList& rows, const std::vector<std::uint32_t>& buffer, std::size_t filled,
-                   std::size_t real, std::size_t begin) {
+/// The end of a parallel row build, called by every thread of the team. Thread 0 has written
+/// its rows (from particle 0 on) into rows.neighbours itself; thread t > 0 has written the rows
+/// of the particles from `begin` on into `buffer` (`filled` entries). Every thread has written
+/// its row lengths into rows.offsets[i + 1]. Once every thread is done, the lengths become CSR
+/// offsets (one thread), then each thread t > 0 copies its rows into place after thread 0's.
+/// (Thread 0 writing in place saves the copy of the whole list with one thread, half of it with
+/// two; rows.neighbours keeps its capacity from build to build, so this allocates nothing in
+/// steady state.)
+void assemble_rows(NeighbourList& rows, const std::vector<std::uint32_t>& buffer,
+                   std::size_t filled, std::size_t real, std::size_t begin, int me) {
 #pragma omp barrier
 #pragma omp single
   {
     for (std::size_t i = 0; i < real; ++i) rows.offsets[i + 1] += rows.offsets[i];
     rows.neighbours.resize(rows.offsets[real]);
   }
-  if (filled > 0)
-    std::memcpy(rows.neighbours.data() + rows.offsets[begin], buffer.data(), filled * sizeof(std::uint32_t));
+  if (me > 0 && filled > 0)
+    std::memcpy(rows.neighbours.data() + rows.offsets[begin], buffer.data(),
+                filled * sizeof(std::uint32_t));
 }
 
 }  // namespace
@@ -218,34 +212,40 @@ void NeighbourSearch::build_rows(const double* const* coordinates, const double*
     sorted_radii_[k] = radius[sorted[k]];
   }
 
-  const auto scan = dimension_ == 1   ? &scan_neighbours<1>
-                    : dimension_ == 2 ? &scan_neighbours<2>
-                                      : &scan_neighbours<3>;
+  const candidate_scan::SelectFunction select = candidate_scan::select_function(dimension_);
+  candidate_scan::SortedPoints points;
+  for (int a = 0; a < dimension_; ++a) points.coordinates[a] = sorted_coordinates_[a].data();
+  points.radii = sorted_radii_.data();
+  points.index = sorted;
   rows.offsets.assign(real + 1, 0);
   if (thread_rows_.size() < static_cast<std::size_t>(threads)) thread_rows_.resize(threads);
 #pragma omp parallel num_threads(threads)
   {
     const int team = omp_get_num_threads(), me = omp_get_thread_num();
     const std::size_t begin = real * me / team, end = real * (me + 1) / team;
-    // Each thread writes its rows into its own buffer (which only ever grows, so a rebuild
-    // allocates nothing), copied into place once the row lengths are known.
-    std::vector<std::uint32_t>& buffer = thread_rows_[me];
+    // Thread 0 writes its rows in place, each other thread into its own buffer (which only ever
+    // grows, so a rebuild allocates nothing); see assemble_rows.
+    std::vector<std::uint32_t>& buffer = me == 0 ? rows.neighbours : thread_rows_[me];
     std::size_t filled = 0;
     const std::uint32_t* cells = grid_.cells().data();
     for (std::size_t i = begin; i < end; ++i) {
-      const std::size_t bound = candidate_bound(grid_, cells[i]);
-      if (filled + bound > buffer.size())
-        buffer.resize(std::max(2 * buffer.size(), filled + bound + 4096));
+      const CandidateRuns runs = candidate_runs(grid_, cells[i]);
+      ensure_room(buffer, filled + runs.total() + candidate_scan::row_slack);
       const double point[3] = {coordinates[0][i], dimension_ >= 2 ? coordinates[1][i] : 0.0,
                                dimension_ == 3 ? coordinates[2][i] : 0.0};
       std::uint32_t* row = buffer.data() + filled;
-      const std::size_t found = scan(grid_, cells[i], point, radius[i], sorted_coordinates_,
-                                     sorted_radii_.data(), sorted, skin, row);
-      insertion_sort(row, row + found);
+      std::size_t found = 0;
+      std::uint32_t previous = 0;
+      bool ordered = true;
+      for (int r = 0; r < runs.count; ++r)
+        found += select(point, radius[i], skin, points, runs.begin[r], runs.end[r], row + found,
+                        previous, ordered);
+      // Sorted already when the candidates came in increasing index (a store sorted by cell).
+      if (!ordered) insertion_sort(row, row + found);
       rows.offsets[i + 1] = found;
       filled += found;
     }
-    assemble_rows(rows, buffer, filled, real, begin);
+    assemble_rows(rows, buffer, filled, real, begin, me);
   }
 }
 
@@ -377,11 +377,10 @@ void NeighbourSearch::filter_candidates(const ParticleStore& store, const double
   {
     const int team = omp_get_num_threads(), me = omp_get_thread_num();
     const std::size_t begin = real * me / team, end = real * (me + 1) / team;
-    std::vector<std::uint32_t>& buffer = thread_rows_[me];
-    const std::size_t bound = offsets[end] - offsets[begin];
-    if (buffer.size() < bound) buffer.resize(bound);
+    std::vector<std::uint32_t>& buffer = me == 0 ? list_.neighbours : thread_rows_[me];
     std::size_t filled = 0;
     for (std::size_t i = begin; i < end; ++i) {
+      ensure_room(buffer, filled + (offsets[i + 1] - offsets[i]));
       const double point[3] = {coordinates[0][i], d >= 2 ? coordinates[1][i] : 0.0,
                                d == 3 ? coordinates[2][i] : 0.0};
       const std::size_t found =
@@ -390,7 +389,7 @@ void NeighbourSearch::filter_candidates(const ParticleStore& store, const double
       list_.offsets[i + 1] = found;
       filled += found;
     }
-    assemble_rows(list_, buffer, filled, real, begin);
+    assemble_rows(list_, buffer, filled, real, begin, me);
   }
 }
 

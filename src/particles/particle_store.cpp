@@ -94,8 +94,10 @@ void ParticleStore::resize_ghosts(std::size_t count) {
 
 bool ParticleStore::permute(const std::vector<std::uint32_t>& order) {
   if (order.size() != real_count_) return false;
-  // Valid when every entry is distinct and stays within its own set's range.
-  std::vector<bool> seen(real_count_, false);
+  // Valid when every entry is distinct and stays within its own set's range. The scratch arrays
+  // are members, so that a re-sort every k steps allocates (and first-touches) nothing.
+  std::vector<bool>& seen = seen_scratch_;
+  seen.assign(real_count_, false);
   for (const Set& set : sets_) {
     for (std::size_t k = set.begin; k < set.end; ++k) {
       const std::uint32_t source = order[k];
@@ -115,9 +117,9 @@ bool ParticleStore::permute(const std::vector<std::uint32_t>& order) {
       array.swap(scratch_);  // the old array becomes the scratch of the next one
     }
   }
-  std::vector<std::uint64_t> ids(real_count_);
-  for (std::size_t k = 0; k < real_count_; ++k) ids[k] = ids_[order[k]];
-  ids_.swap(ids);
+  id_scratch_.resize(real_count_);
+  for (std::size_t k = 0; k < real_count_; ++k) id_scratch_[k] = ids_[order[k]];
+  ids_.swap(id_scratch_);
   return true;
 }
 

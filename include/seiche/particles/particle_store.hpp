@@ -97,6 +97,8 @@ class ParticleStore {
   };
   void resize_all(std::size_t new_size);
   std::vector<double> scratch_;  ///< reused by permute
+  std::vector<std::uint64_t> id_scratch_;  ///< reused by permute
+  std::vector<bool> seen_scratch_;         ///< reused by permute's validity check
 
   int dimension_;
   std::vector<Field> fields_;
