@@ -41,6 +41,7 @@
     <parameter name="R_cap" doc="largest support radius over its initial value">3</parameter>
     <parameter name="repulsion" doc="short-range pair repulsion coefficient (0: off; without it particles pair up and stick to the walls within hours of circulation)">0.1</parameter>
     <parameter name="core" doc="range of the repulsion over the local spacing sqrt((A_i + A_j)/2); below 1, so the start lattice feels none of it">0.5</parameter>
+    <parameter name="speed_limit" doc="a depth-averaged speed above this ends the run as a numerical failure (exit code 3): wind-driven currents in these lakes are 0.1-1 m/s, and a run that has left the physics (too long a time step, no dissipation) reaches several m/s">3</parameter>
     <parameter name="beta" doc="kernel-sum regularisation coefficient (0: off; at 1 the ellipse on a 25 %-jittered lattice is unstable at rest)">3</parameter>
   </parameters>
   <domain lower="-a - 100, -c - 100" upper="a + 100, c + 100"/>
@@ -57,6 +58,7 @@
     <field name="A0" doc="calibrated initial plan area, m^2"/>
     <field name="S" doc="kernel sum of the plan areas (1 after calibration)"/>
     <field name="nd" doc="number density sum_j W_ij, 1/m^2"/>
+    <field name="image0" doc="distance to the own wall image at the start, m (0: none)"/>
     <field name="nd0" doc="number density of the start lattice, 1/m^2"/>
     <field name="R_old" doc="previous iterate of R, m"/>
     <field name="b_target" doc="still-water depth, m"/>
@@ -103,6 +105,11 @@
       <equation field="V">b_target*A</equation>
       <equation field="A0">A</equation>
       <equation field="nd0">sum(W(R_i))</equation>
+      <!-- The distance to the particle's own wall image at the start (0 without one; the sum of
+           the distances at a corner of a box, where there are three): nearer than that, the
+           image repels it. On a curved wall lattice points sit as close as 0.02 dx to the wall,
+           and the start must feel no repulsion. -->
+      <equation field="image0">sum(((x_i.x - home_x_j)^2 + (x_i.y - home_y_j)^2 == 0)*norm(r_ij))</equation>
     </group>
   </initialise>
   <equations>
@@ -112,14 +119,14 @@
       <equation field="home_y">x.y</equation>
       <equation field="z">2e-6*(x.x^2 + (x.y/2)^2) - 2</equation>
     </group>
-    <!-- Depth by summation with the bed correction, and R = R0 sqrt(nd0/nd) under a cap, iterated
-         together (seed eqs 9-10). -->
+    <!-- Depth by summation with the bed correction, and R = R0 sqrt(nd0/nd) between R0 and a
+         cap, iterated together (seed eqs 9-10). -->
     <group name="depth" max_iterations="3">
       <equation field="R_old">R</equation>
       <equation field="nd">sum(W(R_i))</equation>
       <equation field="b">max(sum(V_j*W(R_i)) + sum((z_j - z_i + min(t/ramp, 1)*k_v*wind_speed*((x_j.x - home_x_j)*wx + (x_j.y - home_y_j)*wy)/(g*b_j))*A_j*W(R_i)), b_min)</equation>
       <equation field="A">V/b</equation>
-      <equation field="R">min(R0*sqrt(nd0/nd), R_cap*R0)</equation>
+      <equation field="R">min(max(R0*sqrt(nd0/nd), R0), R_cap*R0)</equation>
       <!-- eta here, not in slopes: every pair sum of slopes reads eta_j, so computing it there
            would split that group into two pair passes. -->
       <equation field="eta">b + z</equation>
@@ -153,7 +160,10 @@
             -g*vec(Myy*ge.x - Mxy*ge.y, Mxx*ge.y - Myx*ge.x)/(Mxx*Myy - Mxy*Myx)
             - beta*g*sum(A_j*0.5*(b_i + b_j)*(S_i + S_j - 2)*gradW(R_i))
             + repulsion*g*sum(V_j/(0.5*(V_i + V_j))*0.5*(b_i + b_j)/sqrt(0.5*(A_i + A_j))
-                              *max(1 - norm(r_ij)/(core*sqrt(0.5*(A_i + A_j))), 0)^2*r_ij/(norm(r_ij) + 1e-9))
+                              *max(1 - norm(r_ij)/(image0_i > 0 && (x_i.x - home_x_j)^2 + (x_i.y - home_y_j)^2 == 0
+                                                   ? min(image0_i, core*sqrt(0.5*(A_i + A_j)))
+                                                   : core*sqrt(0.5*(A_i + A_j))), 0)^2
+                              *r_ij/(norm(r_ij) + 1e-9))
             + min(t/ramp, 1)*k_v*wind_speed*vec(wx, wy)/b
             + dissipation*alpha*sum(
                 V_j/(0.5*(b_i + b_j))*0.5*(sqrt(g*b_i) + sqrt(g*b_j))*0.25*(R_i + R_j)
@@ -169,6 +179,8 @@
       <rate field="x">v</rate>
     </group>
   </equations>
+  <!-- A run whose speeds leave the physics is a numerical failure, not a result. -->
+  <limit field="v" max="speed_limit"/>
   <integrator scheme="symplectic_euler" end_time="t_end">
     <time_step>cfl*min_all(R/(sqrt(g*b) + norm(v)))</time_step>
   </integrator>

@@ -30,6 +30,26 @@ class TimedRun:
     cpu_time_s: float
     exit_code: int
     stderr: str
+    stepping_time_s: float = None  # run.log: from the "frame 0" line to the last line
+
+
+def stepping_time(output_dir):
+    """Wall seconds from the initial frame's log line to the run's last log line (run.log's
+    millisecond timestamps): the time steps plus the final frame and checkpoint, without the
+    start-up (reading, compiling, filling, calibrating). None if run.log has no such lines."""
+    from datetime import datetime
+
+    def stamp(line):
+        return datetime.strptime(line.split(" ", 1)[0], "%Y-%m-%dT%H:%M:%S.%fZ").timestamp()
+
+    log = Path(output_dir) / "run.log"
+    if not log.exists():
+        return None
+    lines = [line for line in log.read_text().splitlines() if line[:4].isdigit()]
+    first = next((line for line in lines if " frame 0 at t = " in line), None)
+    if first is None or not lines:
+        return None
+    return stamp(lines[-1]) - stamp(first)
 
 
 class SeicheError(RuntimeError):
@@ -66,6 +86,7 @@ def run_seiche(seiche, case, output_dir, settings, threads=1, extra_arguments=()
     run = TimedRun(Path(output_dir), wall, usage.ru_utime + usage.ru_stime, process.returncode, stderr)
     if run.exit_code != 0:
         raise SeicheError("seiche exited with %d: %s\n%s" % (run.exit_code, " ".join(command), stderr))
+    run.stepping_time_s = stepping_time(output_dir)
     return run
 
 
@@ -82,6 +103,11 @@ def repeated_runs(seiche, case, output_dir, settings, repeat, threads=1, extra_a
 
 def median_wall(runs):
     return statistics.median(run.wall_time_s for run in runs)
+
+
+def median_stepping(runs):
+    """Median of the runs' stepping_time_s (start-up excluded; see stepping_time)."""
+    return statistics.median(run.stepping_time_s for run in runs)
 
 
 def median_cpu(runs):

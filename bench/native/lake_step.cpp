@@ -12,7 +12,7 @@
 ///              nd = sum(W(R_i))
 ///              b = max(sum(V_j*W(R_i)) + sum((z_j - z_i + s_j)*A_j*W(R_i)), b_min)
 ///              A = V/b
-///              R = min(R0*sqrt(nd0/nd), R_cap*R0)
+///              R = min(max(R0*sqrt(nd0/nd), R0), R_cap*R0)
 ///   slopes:    eta = b + z
 ///              S = sum(A_j*W(R_i))
 ///              Mxx = -sum(A_j*gradW(R_i).x*r_ij.x), Mxy = -sum(A_j*gradW(R_i).x*r_ij.y),
@@ -23,7 +23,9 @@
 ///                    -g*vec(Myy*ge.x - Mxy*ge.y, Mxx*ge.y - Myx*ge.x)/(Mxx*Myy - Mxy*Myx)
 ///                    - beta*g*sum(A_j*0.5*(b_i + b_j)*(S_i + S_j - 2)*gradW(R_i))
 ///                    + repulsion*g*sum(V_j/(0.5*(V_i + V_j))*0.5*(b_i + b_j)/sqrt(0.5*(A_i + A_j))
-///                        *max(1 - norm(r_ij)/(core*sqrt(0.5*(A_i + A_j))), 0)^2
+///                        *max(1 - norm(r_ij)/(image0_i > 0 && (x_i.x - home_x_j)^2 + (x_i.y - home_y_j)^2 == 0
+///                                             ? min(image0_i, core*sqrt(0.5*(A_i + A_j)))
+///                                             : core*sqrt(0.5*(A_i + A_j))), 0)^2
 ///                        *r_ij/(norm(r_ij) + 1e-9))
 ///                    + r(t)*k_v*wind_speed*vec(wx, wy)/b
 ///                    + dissipation*alpha*sum(
@@ -103,6 +105,7 @@ NativeLakeStep::NativeLakeStep(CaseHarness& harness)
       radius_(harness.field("R")),
       initial_radius_(harness.field("R0")),
       number_density_(harness.field("nd")),
+      image_distance_(harness.field("image0")),
       initial_number_density_(harness.field("nd0")),
       old_radius_(harness.field("R_old")),
       velocity_x_gradient_(harness.field("gvx")),
@@ -211,8 +214,10 @@ double NativeLakeStep::depth_iteration(int threads) {
     }
     const double b = std::max(volume_sum + bed_sum, floor);
     const double a = volume[i] / b;
-    const double r = std::min(initial_radius[i] * std::sqrt(initial_number_density[i] / count_sum),
-                              cap * initial_radius[i]);
+    const double r = std::min(
+        std::max(initial_radius[i] * std::sqrt(initial_number_density[i] / count_sum),
+                 initial_radius[i]),
+        cap * initial_radius[i]);
     old_radius[i] = ri;
     number_density[i] = count_sum;
     next_depth[i] = b;
@@ -324,7 +329,9 @@ void NativeLakeStep::momentum_and_move(int threads) {
   const double *b = store.component(depth_, 0), *vx = store.component(velocity_, 0),
                *vy = store.component(velocity_, 1), *volume = store.component(volume_, 0),
                *area = store.component(area_, 0), *radius = store.component(radius_, 0),
-               *kernel_sum = store.component(kernel_sum_, 0);
+               *kernel_sum = store.component(kernel_sum_, 0),
+               *image_distance = store.component(image_distance_, 0),
+               *home_x = store.component(home_x_, 0), *home_y = store.component(home_y_, 0);
   const double *m_xx = store.component(m_xx_, 0), *m_xy = store.component(m_xy_, 0),
                *m_yx = store.component(m_yx_, 0), *m_yy = store.component(m_yy_, 0),
                *ge_x = store.component(surface_gradient_, 0),
@@ -355,7 +362,8 @@ void NativeLakeStep::momentum_and_move(int threads) {
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (long i = 0; i < n; ++i) {
     const double xi = x[i], yi = y[i], bi = b[i], vxi = vx[i], vyi = vy[i], ri = radius[i],
-                 ci = celerity[i], si = kernel_sum[i], volume_i = volume[i], area_i = area[i];
+                 ci = celerity[i], si = kernel_sum[i], volume_i = volume[i], area_i = area[i],
+                 image_i = image_distance[i];
     const double gxx = gvx_x[i], gxy = gvx_y[i], gyx = gvy_x[i], gyy = gvy_y[i];
     const double inverse_radius = 1.0 / ri;
     const double gradient_scale = kernel::gradient_scale(inverse_radius);
@@ -374,7 +382,12 @@ void NativeLakeStep::momentum_and_move(int threads) {
       order_x += order * gradient_x;
       order_y += order * gradient_y;
       const double spacing = std::sqrt(0.5 * (area_i + area[j]));
-      const double overlap = std::max(1.0 - distance / (core * spacing), 0.0);
+      // j is i's own wall image when it carries i's position as its home.
+      const double home_dx = xi - home_x[j], home_dy = yi - home_y[j];
+      const bool own_image = home_dx * home_dx + home_dy * home_dy == 0.0;
+      const double reach = image_i > 0.0 && own_image ? std::min(image_i, core * spacing)
+                                                      : core * spacing;
+      const double overlap = std::max(1.0 - distance / reach, 0.0);
       const double repel = volume[j] / (0.5 * (volume_i + volume[j])) * 0.5 * (bi + b[j]) /
                            spacing * (overlap * overlap);
       const double guarded = distance + kDirectionGuard;

@@ -54,7 +54,7 @@ class NativeLakeStep {
   int max_depth_iterations_;
   // Store fields.
   FieldId bed_, depth_, surface_, velocity_, volume_, area_, radius_, initial_radius_,
-      number_density_, initial_number_density_, old_radius_, velocity_x_gradient_, velocity_y_gradient_, home_x_, home_y_,
+      number_density_, image_distance_, initial_number_density_, old_radius_, velocity_x_gradient_, velocity_y_gradient_, home_x_, home_y_,
       kernel_sum_, m_xx_, m_xy_, m_yx_, m_yy_, surface_gradient_;
   // Fresh arrays for what a pass writes while other particles read it at j, and per-particle
   // values of j hoisted out of the pair loops (ghosts included).

@@ -5,10 +5,15 @@ the cost per particle-step across sizes (it must grow linearly: within 25 %).
 
 Each size is lake_ellipse.xml with dx = sqrt(pi a c / N) (a = 700 m, c = 1250 m: N particles on
 the ellipse's area) and --set frames=1 (no output between the initial frame and the end), run
-twice with --max-steps k1 and --max-steps k2: both runs pay the same start-up (reading, compiling,
-filling, calibrating), initial frame, final frame and checkpoint, so the step cost is
-(T(k2) - T(k1)) / (k2 - k1), T the median over --repeat runs of the whole process's wall time
-(and likewise its CPU time). k2 - k1 is chosen so that each size does about --work particle-steps.
+twice with --max-steps k1 and --max-steps k2. The wall time T of a run is taken from its run.log
+(millisecond timestamps): from the initial frame's line to the last line, i.e. the steps, the
+final frame and the checkpoint, without the start-up (reading, compiling, filling,
+calibrating), which at 2e6 particles is 100 times the steps measured and whose noise would
+swamp them. Both runs write the same final frame and checkpoint, so the step cost is
+(T(k2) - T(k1)) / (k2 - k1), T the median over --repeat runs. The CPU time can only be had for
+the whole process, so the CPU step cost is the same difference of whole-process CPU times
+(start-up included in both terms, so it cancels only on average). k2 - k1 is chosen so that
+each size does about --work particle-steps.
 
 Pair interactions: Seiche's log does not count pairs, so they are counted here from the final
 frame: for a random sample of particles, the neighbours j != i closer than max(R_i, R_j) (the
@@ -101,7 +106,7 @@ def measure(options, target, threads):
         raise sr.SeicheError("%s: ran %s steps, asked for %d and %d" % (base, steps_done, first, second))
     frame = sr.read_frame(sr.last_frame_path(base / "second")[0])
     particles = frame["points"].shape[0]
-    step_wall = (sr.median_wall(runs_second) - sr.median_wall(runs_first)) / extra
+    step_wall = (sr.median_stepping(runs_second) - sr.median_stepping(runs_first)) / extra
     step_cpu = (sr.median_cpu(runs_second) - sr.median_cpu(runs_first)) / extra
     neighbours = mean_neighbours(frame, options.sample)
     row = dict(target_particles=target, particles=particles, dx="%.4g" % spacing, threads=threads,

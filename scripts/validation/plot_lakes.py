@@ -20,6 +20,18 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from frames import read_frame, read_table  # noqa: E402
 
 
+def arrow_subset(x, y, on_a_grid, arrows=600):
+    """Indices of about `arrows` points to draw velocity arrows at: every k-th cell along both
+    axes of a grid (every k-th row-major cell would draw columns), every n-th particle."""
+    if not on_a_grid:
+        return np.arange(0, len(x), max(1, len(x) // arrows))
+    cell = np.min(np.diff(np.unique(x)))
+    k = max(1, int(np.ceil(np.sqrt(len(x) / arrows))))
+    column = np.rint((x - x.min()) / cell).astype(int)
+    row = np.rint((y - y.min()) / cell).astype(int)
+    return np.nonzero((column % k == 0) & (row % k == 0))[0]
+
+
 def main():
     output, run_folder, grid_folder = sys.argv[1:4]
     title = sys.argv[4] if len(sys.argv) > 4 else os.path.basename(os.path.normpath(run_folder))
@@ -38,9 +50,9 @@ def main():
             axes, [(px, py, pu, pv, peta, "SPH (Seiche)"), (gx, gy, gu, gv, geta, "grid reference")]):
         shown = ax.tricontourf(x, y, eta * 100, levels=np.linspace(low * 100, high * 100, 21),
                                cmap="coolwarm")
-        step = max(1, len(x) // 600)
-        ax.quiver(x[::step], y[::step], u[::step], v[::step], scale=20 * speed_scale,
-                  width=0.002)
+        shown_arrows = arrow_subset(x, y, name == "grid reference")
+        ax.quiver(x[shown_arrows], y[shown_arrows], u[shown_arrows], v[shown_arrows],
+                  scale=20 * speed_scale, width=0.002)
         ax.set_aspect("equal")
         ax.set_title("%s: max |v| %.3f m/s, eta %.1f..%.1f cm" % (
             name, np.hypot(u, v).max(), eta.min() * 100, eta.max() * 100), fontsize=9)
