@@ -27,8 +27,14 @@ the table.
 Writes into OUT (default out/bench/throughput): throughput.csv, throughput.md,
 throughput_cost_per_particle_step.png.
 
+Why --set wx=0 --set wy=0: the k2 - k1 steps cover 4.4 h of the lake at 4.5e3 particles but
+9 min at 4.5e4 and seconds at 2e6 (dt shrinks with dx), so with the wind each size measures a
+different state of the flow; the depth group iterates once at rest and up to its cap of 3 in
+the developed flow, 3 to 5 pair passes per step. Without wind every size does the same work
+per particle-step (the same passes, the wind terms evaluated as zeros).
+
 Usage: run_throughput.py [--seiche PATH] [--out DIR] [--particles 4500,45000,450000,2000000]
-                         [--threads 1,2] [--repeat 3] [--work 4e6] [--first-steps 2]
+                         [--threads 1,2] [--repeat 3] [--work 4e6] [--first-steps 2] [--set K=V]
                          [--case-dir xml_cases] [--tiny]
 """
 
@@ -88,6 +94,7 @@ def mean_neighbours(frame, sample_size, seed=1):
 
 def timed(options, spacing, threads, steps, folder):
     settings = {"dx": "%.10g" % spacing, "frames": 1}
+    settings.update(options.settings)
     return sr.repeated_runs(options.seiche, options.case_dir / "lake_ellipse.xml", folder, settings,
                             options.repeat, threads, ["--max-steps", str(steps)],
                             single_run_above_s=options.single_run_above)
@@ -243,12 +250,16 @@ def parse_options():
     parser.add_argument("--min-extra-steps", type=int, default=4)
     parser.add_argument("--sample", type=int, default=20000, help="particles sampled for neighbours")
     parser.add_argument("--case-dir", type=Path, default=sr.REPOSITORY / "xml_cases")
+    parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                        help="a case parameter for every run (repeatable), e.g. wx=0 for the lake"
+                             " at rest: the same work per step at every size")
     parser.add_argument("--tiny", action="store_true",
                         help="smoke mode: 300 and 1200 particles, 1 thread, one run, 2e4 particle-steps")
     options = parser.parse_args()
     if options.tiny:
         options.particles, options.threads, options.repeat, options.work = "300,1200", "1", 1, 2e4
     options.seiche = (options.seiche or sr.default_seiche()).resolve()
+    options.settings = dict(item.split("=", 1) for item in options.set)
     options.particles = [int(float(s)) for s in options.particles.split(",") if s]
     options.threads = [int(s) for s in options.threads.split(",") if s]
     options.out = options.out.resolve()
