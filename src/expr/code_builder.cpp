@@ -86,12 +86,13 @@ Register CodeBuilder::op(OpCode op, Register a, Register b, Register c) {
   in.b = operands >= 2 ? b : 0;
   in.c = operands >= 3 ? c : 0;
   double va = 0, vb = 0, vc = 0;
+  // x^2 as x * x, before folding so that a constant x folds as the product too: one multiply
+  // instead of a call to pow, and correctly rounded (glibc's pow is within one ulp of it); the
+  // same value for NaN, infinities and signed zeros.
+  if (op == OpCode::Power && is_constant(in.b, &vb) && vb == 2.0) return multiply(in.a, in.a);
   const bool all_constant = is_constant(in.a, &va) && (operands < 2 || is_constant(in.b, &vb)) &&
                             (operands < 3 || is_constant(in.c, &vc));
   if (all_constant) return constant(evaluate_opcode(op, va, vb, vc));
-  // x^2 as x * x: one multiply instead of a call to pow, and correctly rounded (glibc's pow is
-  // within one ulp of it); the same value for NaN, infinities and signed zeros.
-  if (op == OpCode::Power && is_constant(in.b, &vb) && vb == 2.0) return multiply(in.a, in.a);
   // Exact identities only (x * 1, x / 1, a constant condition): nothing that changes a NaN,
   // an infinity or the sign of zero.
   if ((op == OpCode::Multiply || op == OpCode::Divide) && is_constant(in.b, &vb) && vb == 1.0) return in.a;

@@ -18,7 +18,7 @@ double evaluate_opcode(plan::OpCode op, double a, double b, double c) {
     case OpCode::Subtract: return a - b;
     case OpCode::Multiply: return a * b;
     case OpCode::Divide: return a / b;
-    case OpCode::Power: return b == 2.0 ? a * a : std::pow(a, b);  // as CodeBuilder::op lowers x^2
+    case OpCode::Power: return std::pow(a, b);  // x^2 never gets here: CodeBuilder::op
     case OpCode::Negate: return -a;
     case OpCode::Less: return truth(a < b);
     case OpCode::LessEqual: return truth(a <= b);
