@@ -28,10 +28,15 @@ std::vector<Register> div_terms(PairOperands& p) {
 
 // laplace(f)_i = 2 sum_j V_j (f_i - f_j) F_ij,  F_ij = (1/r) dW/dr      (seed eq. 8, Brookshaw
 // 1985: 2 sum_j V_j (f_i - f_j) (r_ij . grad_i W_ij) / |r_ij|^2, and r . grad W = F r^2).
+// The factor 2 is applied once per particle, after the sum: doubling is exact in floating point
+// (barring overflow), so 2 sum_j t_j rounds exactly as sum_j 2 t_j, and the pair pass saves one
+// multiply per pair.
 std::vector<Register> laplace_terms(PairOperands& p) {
   const Register difference = p.code.subtract(p.at_i[0], p.at_j[0]);
-  const Register two_volume = p.code.multiply(p.code.constant(2.0), p.volume_j);
-  return {p.code.multiply(p.code.multiply(two_volume, difference), p.gradient_factor)};
+  return {p.code.multiply(p.code.multiply(p.volume_j, difference), p.gradient_factor)};
+}
+std::vector<Register> laplace_finish(CodeBuilder& code, int, const std::vector<Register>& sums) {
+  return {code.multiply(code.constant(2.0), sums[0])};
 }
 
 // The correction matrix M_i = sum_j V_j grad_i W_ij (x) (x_j - x_i), row-major; x_j - x_i = -r_ij.
@@ -97,7 +102,8 @@ const NeighbourOperator kGrad{"grad", ValueType::Scalar, ValueType::Vector,
 const NeighbourOperator kDiv{"div", ValueType::Vector, ValueType::Scalar,
                              "sum_j V_j (u_j - u_i) . gradW_ij", div_terms, nullptr};
 const NeighbourOperator kLaplace{"laplace", ValueType::Scalar, ValueType::Scalar,
-                                 "2 sum_j V_j (f_i - f_j) F_ij, F = (1/r) dW/dr", laplace_terms, nullptr};
+                                 "2 sum_j V_j (f_i - f_j) F_ij, F = (1/r) dW/dr", laplace_terms,
+                                 laplace_finish};
 const NeighbourOperator kGradCorrected{
     "grad_corrected", ValueType::Scalar, ValueType::Vector,
     "M_i^-1 sum_j V_j (f_j - f_i) gradW_ij, M_i = sum_j V_j gradW_ij (x) (x_j - x_i)",

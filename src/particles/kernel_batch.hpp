@@ -30,13 +30,14 @@ struct KernelEntry {
   UniformRadiusBatchFunction gradient_factors_at_radius[3];
 };
 
-/// The batch loops are compiled for AVX2 and for the baseline, the loader picking the clone the CPU
-/// supports (GCC function multiversioning, as the executor's block loops:
-/// src/exec/simd_clones.hpp): 4 pairs per instruction instead of 2. AVX2 does not enable FMA, so no
-/// multiply-add is contracted and both clones compute every value with the same IEEE operations:
-/// bitwise the same results.
+/// The batch loops are compiled for AVX-512F, for AVX2 and for the baseline, the loader picking the
+/// clone the CPU supports (GCC function multiversioning, as the executor's block loops:
+/// src/exec/simd_clones.hpp): 8 or 4 pairs per instruction instead of 2. AVX2 does not enable FMA;
+/// AVX-512F does, and the kernel files are compiled with -ffp-contract=off
+/// (src/particles/CMakeLists.txt), so no multiply-add is contracted and every clone computes every
+/// value with the same IEEE operations: bitwise the same results.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__AVX2__)
-#define SEICHE_KERNEL_CLONES __attribute__((target_clones("avx2", "default")))
+#define SEICHE_KERNEL_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define SEICHE_KERNEL_CLONES
 #endif
