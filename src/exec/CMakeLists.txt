@@ -11,3 +11,7 @@ add_library(seiche_exec
 )
 target_include_directories(seiche_exec PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(seiche_exec PUBLIC seiche_core seiche_particles seiche_expr OpenMP::OpenMP_CXX)
+# A pair distance computes r_c and sqrt(sum r_c^2) in one loop (prepared_code.hpp): with its
+# AVX-512F clone, GCC would otherwise fuse r_c * r_c + ... into multiply-adds and round
+# differently from the unfused chain.
+set_source_files_properties(pair_stage.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

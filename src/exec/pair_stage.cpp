@@ -14,6 +14,8 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 
@@ -122,7 +124,58 @@ template <class A>
 struct PairSources {
   std::vector<const double*> load;        ///< LoadField / LoadFieldJ
   std::vector<const double*> operand[2];  ///< fused operands a, b
+  /// A pair distance: the position's components (prepared_code.hpp, PairDistance).
+  std::vector<std::array<const double*, 3>> position;
 };
+
+/// The pair distance over lanes [begin, end) of particle i: r_c = x_i.c - x_j.c into the component
+/// registers, |r| = sqrt(r_0 * r_0 + r_1 * r_1 + r_2 * r_2) into dst, the operations (and so the
+/// rounding: no contraction, see CMakeLists.txt) of the unfused chain.
+template <int D>
+[[gnu::always_inline]] inline void pair_distance_of_run(const std::array<const double*, 3>& x,
+                                                         std::uint32_t i,
+                                                         const std::uint32_t* neighbour,
+                                                         double* const* component, double* dst,
+                                                         int begin, int end) {
+  const double x0 = x[0][i];
+  const double x1 = D >= 2 ? x[1][i] : 0.0;
+  const double x2 = D == 3 ? x[2][i] : 0.0;
+#pragma omp simd
+  for (int l = begin; l < end; ++l) {
+    const std::uint32_t j = neighbour[l];
+    const double r0 = x0 - x[0][j];
+    double squared = r0 * r0;
+    component[0][l] = r0;
+    if constexpr (D >= 2) {
+      const double r1 = x1 - x[1][j];
+      squared = squared + r1 * r1;
+      component[1][l] = r1;
+    }
+    if constexpr (D == 3) {
+      const double r2 = x2 - x[2][j];
+      squared = squared + r2 * r2;
+      component[2][l] = r2;
+    }
+    dst[l] = std::sqrt(squared);
+  }
+}
+
+SEICHE_SIMD_CLONES void run_pair_distance(const plan::Instruction& in, int dimension,
+                                          const std::array<const double*, 3>& x,
+                                          RegisterBlock& registers, const PairBlock& block) {
+  double* const component[3] = {registers[in.a], registers[in.b], registers[in.c]};
+  double* dst = registers[in.dst];
+  for (int r = 0; r < block.run_count; ++r) {
+    const std::uint32_t i = block.run_particle[r];
+    const int begin = block.run_start[r], end = block.run_start[r + 1];
+    if (dimension == 1)
+      pair_distance_of_run<1>(x, i, block.neighbour, component, dst, begin, end);
+    else if (dimension == 2)
+      pair_distance_of_run<2>(x, i, block.neighbour, component, dst, begin, end);
+    else
+      pair_distance_of_run<3>(x, i, block.neighbour, component, dst, begin, end);
+  }
+}
 
 SEICHE_SIMD_CLONES void run_fused(const plan::Instruction& in, const FusedOperands& fused,
                                   const double* field_a, const double* field_b,
@@ -152,6 +205,11 @@ void run_pair_block(const PreparedCode& prepared, const PairSources& sources,
   for (std::size_t k = 0; k < code.size(); ++k) {
     const plan::Instruction& in = code[k];
     const bool kernel = in.op == OpCode::KernelValue || in.op == OpCode::KernelGradientFactor;
+    if (prepared.fused[k].distance_dimension > 0) {
+      run_pair_distance(in, prepared.fused[k].distance_dimension, sources.position[k], registers,
+                        block);
+      continue;
+    }
     if (prepared.fused[k].any() && !kernel) {
       run_fused(in, prepared.fused[k], sources.operand[0][k], sources.operand[1][k], registers,
                 block);
@@ -302,7 +360,8 @@ void run_pair_stage(const plan::Stage& stage, StageContext& context,
   const std::size_t code_size = prepared.block_code.size();
   PairSources sources{std::vector<const double*>(code_size, nullptr),
                       {std::vector<const double*>(code_size, nullptr),
-                       std::vector<const double*>(code_size, nullptr)}};
+                       std::vector<const double*>(code_size, nullptr)},
+                      std::vector<std::array<const double*, 3>>(code_size, {nullptr, nullptr, nullptr})};
   const auto field_array = [&](int field, int component) {
     return context.store.component(context.store_field[field], component);
   };
@@ -314,6 +373,8 @@ void run_pair_stage(const plan::Stage& stage, StageContext& context,
       if (prepared.fused[k].source[o] != OperandSource::Register)
         sources.operand[o][k] =
             field_array(prepared.fused[k].field[o], prepared.fused[k].component[o]);
+    for (int c = 0; c < prepared.fused[k].distance_dimension; ++c)
+      sources.position[k][c] = field_array(prepared.fused[k].field[0], c);
   }
   // Gather form: a store into a field the stage reads goes to a fresh array, copied in after
   // every particle is done; a field the stage does not read is summed in place (no one reads it).
@@ -328,7 +389,8 @@ void run_pair_stage(const plan::Stage& stage, StageContext& context,
       const plan::Instruction& in = prepared.block_code[k];
       const bool loads = (in.op == plan::OpCode::LoadField || in.op == plan::OpCode::LoadFieldJ) &&
                          in.field == store.field;
-      const bool fuses = (prepared.fused[k].source[0] != OperandSource::Register &&
+      const bool fuses = ((prepared.fused[k].source[0] != OperandSource::Register ||
+                           prepared.fused[k].distance_dimension > 0) &&
                           prepared.fused[k].field[0] == store.field) ||
                          (prepared.fused[k].source[1] != OperandSource::Register &&
                           prepared.fused[k].field[1] == store.field);

@@ -3,6 +3,7 @@
 /// hoisting of uniform values out of the block loop.
 #include "prepared_code.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <limits>
@@ -57,6 +58,68 @@ bool is_uniform(plan::OpCode op) {
 
 std::uint16_t* operand_slot(plan::Instruction& in, int k) {
   return k == 0 ? &in.a : (k == 1 ? &in.b : &in.c);
+}
+
+/// The pair distances of a pair stage's code (prepared_code.hpp, PairDistance): each is keyed by
+/// the first of its component differences, where the fused instruction takes their place.
+struct PairDistance {
+  int dimension = 0;
+  int field = -1;           ///< the position field
+  int component_value[3] = {-1, -1, -1};  ///< the values r_c = x_i.c - x_j.c
+  int root = -1;            ///< the value |r| (the Sqrt)
+  std::vector<int> chain;   ///< the squares and sums in between, absorbed
+};
+
+/// If value `v` is x_i.c - x_j.c of one field (loads of the same field and component at i and
+/// j), that component, with the field in `field`; else -1.
+int difference_component(const std::vector<plan::Instruction>& code,
+                         const std::vector<std::array<int, 3>>& read_value, int v, int& field) {
+  if (code[v].op != plan::OpCode::Subtract) return -1;
+  const plan::Instruction& at_i = code[read_value[v][0]];
+  const plan::Instruction& at_j = code[read_value[v][1]];
+  if (at_i.op != plan::OpCode::LoadField || at_j.op != plan::OpCode::LoadFieldJ ||
+      at_i.field != at_j.field || at_i.component != at_j.component)
+    return -1;
+  field = at_i.field;
+  return at_i.component;
+}
+
+/// Matches sqrt(r_0 * r_0 + r_1 * r_1 + ...) at the Sqrt `root`, summed left to right as the
+/// lowering writes it, with every square and partial sum read only by the chain.
+bool match_pair_distance(const std::vector<plan::Instruction>& code,
+                         const std::vector<std::array<int, 3>>& read_value,
+                         const std::vector<int>& read_count, const std::vector<int>& last_use,
+                         int root, PairDistance& out) {
+  if (code[root].op != plan::OpCode::Sqrt) return false;
+  const auto private_value = [&](int v) { return read_count[v] == 1 && last_use[v] != kLiveToEnd; };
+  std::vector<int> squares;  // last component first
+  PairDistance found;
+  int v = read_value[root][0];
+  while (code[v].op == plan::OpCode::Add) {
+    if (!private_value(v)) return false;
+    found.chain.push_back(v);
+    squares.push_back(read_value[v][1]);
+    v = read_value[v][0];
+  }
+  squares.push_back(v);
+  if (squares.size() > 3) return false;
+  found.dimension = static_cast<int>(squares.size());
+  for (int c = 0; c < found.dimension; ++c) {
+    const int square = squares[found.dimension - 1 - c];
+    if (code[square].op != plan::OpCode::Multiply || read_value[square][0] != read_value[square][1])
+      return false;
+    // Multiply(r, r) reads r twice but is its only reader when read_count is 1 for it.
+    if (!private_value(square)) return false;
+    int field = -1;
+    if (difference_component(code, read_value, read_value[square][0], field) != c) return false;
+    if (c > 0 && field != found.field) return false;
+    found.field = field;
+    found.component_value[c] = read_value[square][0];
+    found.chain.push_back(square);
+  }
+  found.root = root;
+  out = found;
+  return true;
 }
 
 }  // namespace
@@ -130,6 +193,40 @@ PreparedCode prepare_code(const plan::Stage& stage) {
     }
   }
 
+  // Pair distances (prepared_code.hpp): the chain from the component differences to the Sqrt
+  // becomes one instruction at the first difference.
+  std::map<int, PairDistance> distance_at;
+  if (stage.kind == plan::Stage::Kind::Pair) {
+    std::vector<bool> claimed(code.size(), false);
+    for (int k = 0; k < count; ++k) {
+      PairDistance distance;
+      if (!match_pair_distance(code, read_value, read_count, last_use, k, distance)) continue;
+      bool free = !claimed[k];
+      for (int c = 0; c < distance.dimension; ++c) free = free && !claimed[distance.component_value[c]];
+      if (!free) continue;
+      int first = k;
+      for (int c = 0; c < distance.dimension; ++c) {
+        first = std::min(first, distance.component_value[c]);
+        claimed[distance.component_value[c]] = absorbed[distance.component_value[c]] = true;
+      }
+      for (int v : distance.chain) absorbed[v] = true;
+      claimed[k] = absorbed[k] = true;
+      distance_at.emplace(first, distance);
+    }
+  }
+  // The last reader of each value among the instructions that are emitted (a fused field operand
+  // is no register read; a fused distance reads no register at all).
+  const auto from_register_of = [&](int k, int o) {
+    return o >= 2 || fused[k].source[o] == OperandSource::Register;
+  };
+  std::vector<int> live_last_use(code.size(), -1);
+  for (int k = 0; k < count; ++k) {
+    if (is_uniform(code[k].op) || absorbed[k]) continue;
+    for (int o = 0; o < operand_count_of(code[k].op); ++o)
+      if (from_register_of(k, o)) live_last_use[read_value[k][o]] = k;
+  }
+  for (int value : final_values) live_last_use[value] = kLiveToEnd;
+
   PreparedCode prepared;
   std::vector<int> physical(code.size(), -1);
   std::vector<std::uint16_t> free_registers;
@@ -158,12 +255,28 @@ PreparedCode prepare_code(const plan::Stage& stage) {
     }
   }
   for (int k = 0; k < count; ++k) {
+    if (const auto at = distance_at.find(k); at != distance_at.end()) {
+      const PairDistance& distance = at->second;
+      plan::Instruction in = code[distance.root];
+      std::uint16_t* component_slot[3] = {&in.a, &in.b, &in.c};
+      std::vector<int> outputs(distance.component_value, distance.component_value + distance.dimension);
+      outputs.push_back(distance.root);
+      for (int v : outputs) physical[v] = allocate();
+      for (int c = 0; c < distance.dimension; ++c)
+        *component_slot[c] = static_cast<std::uint16_t>(physical[distance.component_value[c]]);
+      in.dst = static_cast<std::uint16_t>(physical[distance.root]);
+      FusedOperands operands;
+      operands.distance_dimension = distance.dimension;
+      operands.field[0] = distance.field;
+      prepared.block_code.push_back(in);
+      prepared.fused.push_back(operands);
+      for (int v : outputs)
+        if (live_last_use[v] < 0) free_registers.push_back(static_cast<std::uint16_t>(physical[v]));
+    }
     plan::Instruction in = code[k];
     if (is_uniform(in.op) || absorbed[k]) continue;
     const int operands = operand_count_of(in.op);
-    const auto from_register = [&](int o) {
-      return o >= 2 || fused[k].source[o] == OperandSource::Register;
-    };
+    const auto from_register = [&](int o) { return from_register_of(k, o); };
     for (int o = 0; o < operands; ++o)
       if (from_register(o))
         *operand_slot(in, o) = static_cast<std::uint16_t>(physical[read_value[k][o]]);
@@ -174,14 +287,14 @@ PreparedCode prepare_code(const plan::Stage& stage) {
       const int value = read_value[k][o];
       const bool repeated =
           (o > 0 && read_value[k][0] == value) || (o > 1 && read_value[k][1] == value);
-      if (last_use[value] == k && !is_uniform(code[value].op) && !repeated)
+      if (live_last_use[value] == k && !is_uniform(code[value].op) && !repeated)
         free_registers.push_back(static_cast<std::uint16_t>(physical[value]));
     }
     physical[k] = allocate();
     in.dst = static_cast<std::uint16_t>(physical[k]);
     prepared.block_code.push_back(in);
     prepared.fused.push_back(fused[k]);
-    if (last_use[k] < 0)
+    if (live_last_use[k] < 0)
       free_registers.push_back(in.dst);  // a dead value: its register is free again
   }
   if (reduces)

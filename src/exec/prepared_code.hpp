@@ -22,10 +22,21 @@ struct FusedOperands {
   OperandSource source[2] = {OperandSource::Register, OperandSource::Register};  ///< a, b
   int field[2] = {-1, -1};  ///< plan field of a field operand
   int component[2] = {0, 0};
+  /// Pair stages: > 0 when the instruction is a pair distance of this many dimensions (see
+  /// PairDistance below): field[0] is the position field, dst receives |x_i - x_j| and a, b, c
+  /// the components x_i - x_j.
+  int distance_dimension = 0;
   bool any() const {
     return source[0] != OperandSource::Register || source[1] != OperandSource::Register;
   }
 };
+
+/// Pair stages: the pair distance. The lowering writes |r_ij| as
+///   r_c = x_i.c - x_j.c (c < d),  s = r_0 * r_0 (+ r_1 * r_1 (+ r_2 * r_2)),  |r| = sqrt(s):
+/// 3d + 1 block loops (each a pass over the block's registers). prepare_code turns that chain into
+/// one instruction that computes r_c and |r| in one loop over the lanes, with the same operations in
+/// the same order (pair_stage.cpp is compiled with -ffp-contract=off: bitwise the same values).
+/// The r_c stay available in registers to the rest of the code (e.g. grad W = F r_ij).
 
 struct PreparedCode {
   std::vector<plan::Instruction> block_code;  ///< per block, registers renumbered
