@@ -195,6 +195,13 @@ SEICHE_SIMD_CLONES void run_fused(const plan::Instruction& in, const FusedOperan
   }
 }
 
+/// dst[l] = field[j of lane l]: a field read at j by several instructions, loaded once per block.
+SEICHE_SIMD_CLONES void gather_at_j(double* dst, const double* field,
+                                    const std::uint32_t* neighbour, int lanes) {
+#pragma omp simd
+  for (int l = 0; l < lanes; ++l) dst[l] = field[neighbour[l]];
+}
+
 void run_pair_block(const PreparedCode& prepared, const PairSources& sources,
                     const StageContext& context, RegisterBlock& registers, const PairBlock& block) {
   using plan::OpCode;
@@ -226,9 +233,7 @@ void run_pair_block(const PreparedCode& prepared, const PairSources& sources,
         break;
       }
       case OpCode::LoadFieldJ: {
-        const double* source = sources.load[k];
-        const std::uint32_t* neighbour = block.neighbour;
-        for (int l = 0; l < lanes; ++l) dst[l] = source[neighbour[l]];
+        gather_at_j(dst, sources.load[k], block.neighbour, lanes);
         break;
       }
       case OpCode::LoadId: {
