@@ -108,8 +108,7 @@ bool match_pair_distance(const std::vector<plan::Instruction>& code,
     const int square = squares[found.dimension - 1 - c];
     if (code[square].op != plan::OpCode::Multiply || read_value[square][0] != read_value[square][1])
       return false;
-    // Multiply(r, r) reads r twice but is its only reader when read_count is 1 for it.
-    if (!private_value(square)) return false;
+    if (!private_value(square)) return false;  // the square is read by the chain alone
     int field = -1;
     if (difference_component(code, read_value, read_value[square][0], field) != c) return false;
     if (c > 0 && field != found.field) return false;
@@ -197,20 +196,21 @@ PreparedCode prepare_code(const plan::Stage& stage) {
   // becomes one instruction at the first difference.
   std::map<int, PairDistance> distance_at;
   if (stage.kind == plan::Stage::Kind::Pair) {
-    std::vector<bool> claimed(code.size(), false);
     for (int k = 0; k < count; ++k) {
       PairDistance distance;
       if (!match_pair_distance(code, read_value, read_count, last_use, k, distance)) continue;
-      bool free = !claimed[k];
-      for (int c = 0; c < distance.dimension; ++c) free = free && !claimed[distance.component_value[c]];
-      if (!free) continue;
+      // A difference already taken by another distance stays with it (only distances absorb a
+      // Subtract).
+      bool taken = false;
+      for (int c = 0; c < distance.dimension; ++c) taken = taken || absorbed[distance.component_value[c]];
+      if (taken) continue;
       int first = k;
       for (int c = 0; c < distance.dimension; ++c) {
         first = std::min(first, distance.component_value[c]);
-        claimed[distance.component_value[c]] = absorbed[distance.component_value[c]] = true;
+        absorbed[distance.component_value[c]] = true;
       }
       for (int v : distance.chain) absorbed[v] = true;
-      claimed[k] = absorbed[k] = true;
+      absorbed[k] = true;
       distance_at.emplace(first, distance);
     }
   }
