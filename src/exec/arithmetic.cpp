@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "register_block.hpp"
+#include "seiche/core/simd_clones.hpp"
 #include "seiche/expr/scalar_functions.hpp"
-#include "simd_clones.hpp"
 
 namespace seiche::exec {
 namespace {

@@ -22,7 +22,7 @@
 #include "particle_block.hpp"
 #include "prepared_code.hpp"
 #include "register_block.hpp"
-#include "simd_clones.hpp"
+#include "seiche/core/simd_clones.hpp"
 #include "stage_runners.hpp"
 
 namespace seiche::exec {
@@ -128,35 +128,37 @@ struct PairSources {
   std::vector<std::array<const double*, 3>> position;
 };
 
-/// The pair distance over lanes [begin, end) of particle i: r_c = x_i.c - x_j.c into the component
-/// registers, |r| = sqrt(r_0 * r_0 + r_1 * r_1 + r_2 * r_2) into dst, the operations (and so the
-/// rounding: no contraction, see CMakeLists.txt) of the unfused chain.
+/// The pair distance over the block (run by run: x_i is one value per run): r_c = x_i.c - x_j.c
+/// into the component registers, |r| = sqrt(r_0 * r_0 + r_1 * r_1 + r_2 * r_2) into dst, the
+/// operations (and so the rounding: no contraction, see CMakeLists.txt) of the unfused chain.
 template <int D>
-[[gnu::always_inline]] inline void pair_distance_of_run(const std::array<const double*, 3>& x,
-                                                         std::uint32_t i,
-                                                         const std::uint32_t* neighbour,
-                                                         double* const* component, double* dst,
-                                                         int begin, int end) {
-  const double x0 = x[0][i];
-  const double x1 = D >= 2 ? x[1][i] : 0.0;
-  const double x2 = D == 3 ? x[2][i] : 0.0;
+[[gnu::always_inline]] inline void pair_distance(const std::array<const double*, 3>& x,
+                                                 double* const* component, double* dst,
+                                                 const PairBlock& block) {
+  const std::uint32_t* neighbour = block.neighbour;
+  for (int r = 0; r < block.run_count; ++r) {
+    const std::uint32_t i = block.run_particle[r];
+    const double x0 = x[0][i];
+    const double x1 = D >= 2 ? x[1][i] : 0.0;
+    const double x2 = D == 3 ? x[2][i] : 0.0;
 #pragma omp simd
-  for (int l = begin; l < end; ++l) {
-    const std::uint32_t j = neighbour[l];
-    const double r0 = x0 - x[0][j];
-    double squared = r0 * r0;
-    component[0][l] = r0;
-    if constexpr (D >= 2) {
-      const double r1 = x1 - x[1][j];
-      squared = squared + r1 * r1;
-      component[1][l] = r1;
+    for (int l = block.run_start[r]; l < block.run_start[r + 1]; ++l) {
+      const std::uint32_t j = neighbour[l];
+      const double r0 = x0 - x[0][j];
+      double squared = r0 * r0;
+      component[0][l] = r0;
+      if constexpr (D >= 2) {
+        const double r1 = x1 - x[1][j];
+        squared = squared + r1 * r1;
+        component[1][l] = r1;
+      }
+      if constexpr (D == 3) {
+        const double r2 = x2 - x[2][j];
+        squared = squared + r2 * r2;
+        component[2][l] = r2;
+      }
+      dst[l] = std::sqrt(squared);
     }
-    if constexpr (D == 3) {
-      const double r2 = x2 - x[2][j];
-      squared = squared + r2 * r2;
-      component[2][l] = r2;
-    }
-    dst[l] = std::sqrt(squared);
   }
 }
 
@@ -165,16 +167,12 @@ SEICHE_SIMD_CLONES void run_pair_distance(const plan::Instruction& in, int dimen
                                           RegisterBlock& registers, const PairBlock& block) {
   double* const component[3] = {registers[in.a], registers[in.b], registers[in.c]};
   double* dst = registers[in.dst];
-  for (int r = 0; r < block.run_count; ++r) {
-    const std::uint32_t i = block.run_particle[r];
-    const int begin = block.run_start[r], end = block.run_start[r + 1];
-    if (dimension == 1)
-      pair_distance_of_run<1>(x, i, block.neighbour, component, dst, begin, end);
-    else if (dimension == 2)
-      pair_distance_of_run<2>(x, i, block.neighbour, component, dst, begin, end);
-    else
-      pair_distance_of_run<3>(x, i, block.neighbour, component, dst, begin, end);
-  }
+  if (dimension == 1)
+    pair_distance<1>(x, component, dst, block);
+  else if (dimension == 2)
+    pair_distance<2>(x, component, dst, block);
+  else
+    pair_distance<3>(x, component, dst, block);
 }
 
 SEICHE_SIMD_CLONES void run_fused(const plan::Instruction& in, const FusedOperands& fused,

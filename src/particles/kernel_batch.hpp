@@ -9,6 +9,7 @@
 /// The loops below hold one division (1/R) and no branch, so GCC vectorises them at -O3.
 #include <cmath>
 
+#include "seiche/core/simd_clones.hpp"
 #include "seiche/particles/kernel.hpp"
 
 namespace seiche::kernel_detail {
@@ -30,17 +31,10 @@ struct KernelEntry {
   UniformRadiusBatchFunction gradient_factors_at_radius[3];
 };
 
-/// The batch loops are compiled for AVX-512F, for AVX2 and for the baseline, the loader picking the
-/// clone the CPU supports (GCC function multiversioning, as the executor's block loops:
-/// src/exec/simd_clones.hpp): 8 or 4 pairs per instruction instead of 2. AVX2 does not enable FMA;
-/// AVX-512F does, and the kernel files are compiled with -ffp-contract=off
-/// (src/particles/CMakeLists.txt), so no multiply-add is contracted and every clone computes every
-/// value with the same IEEE operations: bitwise the same results.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__AVX2__)
-#define SEICHE_KERNEL_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define SEICHE_KERNEL_CLONES
-#endif
+/// The batch loops are cloned for AVX-512F, AVX2 and the baseline (SEICHE_SIMD_CLONES,
+/// seiche/core/simd_clones.hpp): 8 or 4 pairs per instruction instead of 2. The kernel files are
+/// compiled with -ffp-contract=off (src/particles/CMakeLists.txt), so the AVX-512F clone fuses no
+/// multiply-add and every clone gives bitwise the same values.
 
 /// x^P by repeated multiplication, unrolled at compile time (a loop here would stop the batch
 /// loops from vectorising).
@@ -53,7 +47,7 @@ inline double power(double x) {
 }
 
 template <class Shape, int D>
-SEICHE_KERNEL_CLONES void batch_values(const double* __restrict r,
+SEICHE_SIMD_CLONES void batch_values(const double* __restrict r,
                                        const double* __restrict support_radius,
                                        double* __restrict out, int count) {
   constexpr double scale = Shape::template normalisation<D>();
@@ -65,7 +59,7 @@ SEICHE_KERNEL_CLONES void batch_values(const double* __restrict r,
 }
 
 template <class Shape, int D>
-SEICHE_KERNEL_CLONES void batch_gradient_factors(const double* __restrict r,
+SEICHE_SIMD_CLONES void batch_gradient_factors(const double* __restrict r,
                                                  const double* __restrict support_radius,
                                                  double* __restrict out, int count) {
   constexpr double scale = 4.0 * Shape::template normalisation<D>();
@@ -80,7 +74,7 @@ SEICHE_KERNEL_CLONES void batch_gradient_factors(const double* __restrict r,
 // order of the operations above ((scale * R^-D) * f(q), q = (2 r) / R): the values are bitwise
 // the same as those of the loops with R[k] = R.
 template <class Shape, int D>
-SEICHE_KERNEL_CLONES void batch_values_at_radius(const double* __restrict r, double support_radius,
+SEICHE_SIMD_CLONES void batch_values_at_radius(const double* __restrict r, double support_radius,
                                                  double* __restrict out, int count) {
   const double inverse_radius = 1.0 / support_radius;
   const double scale = Shape::template normalisation<D>() * power<D>(inverse_radius);
@@ -91,7 +85,7 @@ SEICHE_KERNEL_CLONES void batch_values_at_radius(const double* __restrict r, dou
 }
 
 template <class Shape, int D>
-SEICHE_KERNEL_CLONES void batch_gradient_factors_at_radius(const double* __restrict r,
+SEICHE_SIMD_CLONES void batch_gradient_factors_at_radius(const double* __restrict r,
                                                            double support_radius,
                                                            double* __restrict out, int count) {
   const double inverse_radius = 1.0 / support_radius;
