@@ -43,6 +43,12 @@ add_subdirectory(src/time)
 add_subdirectory(src/io)
 add_subdirectory(src/app)
 
+# `cmake --install build`: the seiche executable and the shipped models, which installed cases
+# find in share/seiche/models (docs/models.md).
+include(GNUInstallDirs)
+install(TARGETS seiche RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/seiche/models FILES_MATCHING PATTERN "*.xml")
+
 if(SEICHE_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -1,190 +1,31 @@
 <?xml version="1.0"?>
-<!-- lake_at_rest: the bed of lake_ellipse.xml (semi-axes 700 m x 1250 m, z = 2e-6 (x^2 + (y/2)^2) - 2)
-     with still water and no wind: it must stay at rest (numerics.md trap 1, the gate for every
-     lake result: speed below 1e-3 m/s, surface within 1 mm of 0 at every output time over 25 h).
-     The model is lake_ellipse.xml's, line for line (the wind terms are there, with wx = wy = 0),
-     so this case tests exactly what the ellipse runs: the calibrated plan areas, the
-     bed-corrected depth summation, the free-surface-difference pressure term (zero for a flat
-     surface whatever the bed) and the mirror walls carrying their source's free surface
-     (numerics.md trap 3), the kernel-sum regularisation -beta g P(S) and the short-range pair repulsion of the
-     momentum, and R following the number density.
-     At a wall the free surface of an image is its source's, carried on along the wall-normal
-     surface slope that the normal momentum balance demands (v.n = 0 at the wall, so
-     g d(eta)/dn = tau.n / b): an image at offset d from its source carries
-     eta_source + r(t) k_v |w| (w.d) / (g b_source); without wind that is the plain mirror of
-     numerics.md trap 3. The ordering term P(S) = sum_j A_j b_ij (S_i + S_j - 2) gradW_ij is the
-     force of the potential (1/2) sum_i A_i (S_i - 1)^2 on the kernel sum S_i = sum_j A_j W_ij
-     (docs/validation.md, "Lake model"): the calibrated start has S = 1, so the lake at rest
-     feels none of it, while a disordered neighbourhood is pushed back to order.
+<!-- lake_at_rest: the basin and bed of lake_ellipse.xml (semi-axes 700 m x 1250 m,
+     z = 2e-6 (x^2 + (y/2)^2) - 2) with still water and no wind: it must stay at rest
+     (docs/numerics.md, trap 1, the gate for every lake result: speed below 1e-3 m/s, surface
+     within 1 mm of 0 at every output time over 25 h). It uses the same model as the wind-driven
+     lakes, models/shallow_water_2d.xml, with wx = wy = 0, so it tests exactly what they run: the
+     calibrated plan areas, the bed-corrected depth summation, the free-surface-difference
+     pressure term (zero for a flat surface whatever the bed), the mirror walls carrying their
+     source's free surface (trap 3), the kernel-sum regularisation, the short-range pair
+     repulsion and R following the number density.
      Run: seiche run xml_cases/lake_at_rest.xml -->
-<case dimension="2">
+<case model="shallow_water_2d">
   <parameters>
     <parameter name="a" doc="semi-axis along x (east), m">700</parameter>
     <parameter name="c" doc="semi-axis along y (north), m">1250</parameter>
-    <parameter name="dx" doc="initial particle spacing, m (about 4400 particles)">25</parameter>
-    <parameter name="hdx" doc="smoothing length over spacing (R0 = 2 hdx dx; at 1.3 the uneven lattice along the curved wall is unstable at rest)">1.6</parameter>
-    <parameter name="t_end" doc="end time, s (25 h)">25*3600</parameter>
-    <parameter name="frames" doc="output frames after the initial one">10</parameter>
-    <parameter name="cfl" doc="dt = cfl min R/(c + |v|)">0.5</parameter>
-    <parameter name="g" doc="gravity, m/s^2">9.81</parameter>
-    <parameter name="n" doc="Manning coefficient, s/m^(1/3)">0.02</parameter>
-    <parameter name="wx" doc="wind 10 m above the surface, east component, m/s (none)">0</parameter>
-    <parameter name="wy" doc="wind, north component, m/s (none)">0</parameter>
-    <parameter name="ramp" doc="the wind stress rises linearly over this time, s">10800</parameter>
-    <parameter name="wind_speed" doc="|w|, m/s">sqrt(wx^2 + wy^2)</parameter>
-    <parameter name="k_v" doc="wind stress coefficient (numerics.md)">wind_speed &lt; 5.6 ? 1.2e-6 : 1.2e-6 + 2.25e-6*(1 - 5.6/wind_speed)^2</parameter>
     <parameter name="chord" doc="half-length of the NW-SE chord along the line y = -x, m">1/sqrt(1/a^2 + 1/c^2)</parameter>
-    <parameter name="alpha" doc="artificial viscosity coefficient">0.5</parameter>
-    <parameter name="dissipation" doc="1: artificial viscosity on, 0: off">1</parameter>
-    <parameter name="muscl" doc="1: MUSCL-limited pair jumps, 0: plain jumps">1</parameter>
-    <parameter name="b_min" doc="depth floor, m">1e-3</parameter>
-    <parameter name="R_cap" doc="largest support radius over its initial value">3</parameter>
-    <parameter name="repulsion" doc="short-range pair repulsion coefficient (0: off; without it particles pair up and stick to the walls within hours of circulation)">0.1</parameter>
-    <parameter name="core" doc="range of the repulsion over the local spacing sqrt((A_i + A_j)/2); below 1, so the start lattice feels none of it">0.5</parameter>
-    <parameter name="speed_limit" doc="a depth-averaged speed above this ends the run as a numerical failure (exit code 3): wind-driven currents in these lakes are 0.1-1 m/s, and a run that has left the physics (too long a time step, no dissipation) reaches several m/s">3</parameter>
-    <parameter name="beta" doc="kernel-sum regularisation coefficient (0: off; at 1 the ellipse on a 25 %-jittered lattice is unstable at rest)">3</parameter>
+    <set name="dx">25</set>  <!-- about 4400 particles -->
+    <set name="wx">0</set>
+    <set name="wy">0</set>
+    <set name="bed">2e-6*(x.x^2 + (x.y/2)^2) - 2</set>
   </parameters>
   <domain lower="-a - 100, -c - 100" upper="a + 100, c + 100"/>
-  <sph kernel="wendland_c2" radius="R" volume="A" pair="i"/>
-  <fields>
-    <field name="z" doc="bed elevation (positive up), m"/>
-    <field name="b" doc="depth, m"/>
-    <field name="eta" doc="free surface b + z, m"/>
-    <field name="v" type="vector" doc="depth-averaged velocity, m/s"/>
-    <field name="V" doc="water volume of the particle, m^3"/>
-    <field name="A" doc="plan area V/b, m^2"/>
-    <field name="R" doc="support radius, m"/>
-    <field name="R0" doc="initial support radius 2 hdx dx, m"/>
-    <field name="A0" doc="calibrated initial plan area, m^2"/>
-    <field name="S" doc="kernel sum of the plan areas (1 after calibration)"/>
-    <field name="nd" doc="number density sum_j W_ij, 1/m^2"/>
-    <field name="image0" doc="distance to the own wall image at the start, m (0: none)"/>
-    <field name="nd0" doc="number density of the start lattice, 1/m^2"/>
-    <field name="R_old" doc="previous iterate of R, m"/>
-    <field name="b_target" doc="still-water depth, m"/>
-    <field name="gvx" type="vector" doc="gradient of v.x, 1/s"/>
-    <field name="gvy" type="vector" doc="gradient of v.y, 1/s"/>
-    <field name="home_x" doc="x.x of the particle; a wall image carries its source's, so x_j.x - home_x_j is the image's offset from its source (0 for a particle), m"/>
-    <field name="home_y" doc="x.y likewise, m"/>
-    <field name="Mxx" doc="kernel-gradient correction matrix M = sum_j A_j gradW_ij (x) (x_j - x_i), xx"/>
-    <field name="Mxy" doc="M, xy"/>
-    <field name="Myx" doc="M, yx"/>
-    <field name="Myy" doc="M, yy"/>
-    <field name="ge" type="vector" doc="uncorrected free-surface gradient sum_j A_j (eta_j - eta_i) gradW_ij, images with their wall-normal extrapolation"/>
-  </fields>
   <particles name="water" spacing="dx">
     <ellipse centre="0, 0" semi_axes="a, c"/>
-    <initial field="z">2e-6*(x.x^2 + (x.y/2)^2) - 2</initial>
-    <initial field="b_target">-z</initial>
-    <initial field="b">b_target</initial>
-    <initial field="eta">b + z</initial>
-    <initial field="A">dx^2</initial>
-    <initial field="V">b*A</initial>
-    <initial field="R0">2*hdx*dx</initial>
-    <initial field="R">R0</initial>
-    <initial field="home_x">x.x</initial>
-    <initial field="home_y">x.y</initial>
   </particles>
   <boundaries>
     <wall> <ellipse centre="0, 0" semi_axes="a, c"/> </wall>
   </boundaries>
-  <initialise>
-    <!-- Kernel-sum bias (numerics.md trap 2): scale each plan area, with the support radius
-         held at R0 = 2 hdx dx, until the kernel sum of the areas is 1 (sum_j A_j W_ij = 1, a
-         linear problem solved by the multiplicative iteration A <- A / S). With a flat surface
-         the bed-corrected summation is then b_i = -z_i sum_j A_j W_ij = -z_i: the lake starts
-         at rest. Near the curved wall the lattice points and their mirror images are unevenly
-         spaced, so the areas there range over about 0.5-1.4 dx^2 (the inner lattice: dx^2/1.01);
-         the kernel sum would be off by -18 % to +37 % with uniform areas. -->
-    <group name="calibrate" max_iterations="400">
-      <equation field="S">sum(A_j*W(R_i))</equation>
-      <equation field="A">A/S</equation>
-      <until><![CDATA[ max_all(abs(S - 1)) < 1e-7 ]]></until>
-    </group>
-    <group name="volumes">
-      <equation field="V">b_target*A</equation>
-      <equation field="A0">A</equation>
-      <equation field="nd0">sum(W(R_i))</equation>
-      <!-- The distance to the particle's own wall image at the start (0 without one; the sum of
-           the distances at a corner of a box, where there are three): nearer than that, the
-           image repels it. On a curved wall lattice points sit as close as 0.02 dx to the wall,
-           and the start must feel no repulsion. -->
-      <equation field="image0">sum(((x_i.x - home_x_j)^2 + (x_i.y - home_y_j)^2 == 0)*norm(r_ij))</equation>
-    </group>
-  </initialise>
-  <equations>
-    <!-- The bed under each particle where it is now (the particles move over the bed). -->
-    <group name="bed">
-      <equation field="home_x">x.x</equation>
-      <equation field="home_y">x.y</equation>
-      <equation field="z">2e-6*(x.x^2 + (x.y/2)^2) - 2</equation>
-    </group>
-    <!-- Depth by summation with the bed correction, and R = R0 sqrt(nd0/nd) between R0 and a
-         cap, iterated together (seed eqs 9-10). -->
-    <group name="depth" max_iterations="3">
-      <equation field="R_old">R</equation>
-      <equation field="nd">sum(W(R_i))</equation>
-      <equation field="b">max(sum(V_j*W(R_i)) + sum((z_j - z_i + min(t/ramp, 1)*k_v*wind_speed*((x_j.x - home_x_j)*wx + (x_j.y - home_y_j)*wy)/(g*b_j))*A_j*W(R_i)), b_min)</equation>
-      <equation field="A">V/b</equation>
-      <equation field="R">min(max(R0*sqrt(nd0/nd), R0), R_cap*R0)</equation>
-      <!-- eta here, not in slopes: every pair sum of slopes reads eta_j, so computing it there
-           would split that group into two pair passes. -->
-      <equation field="eta">b + z</equation>
-      <until><![CDATA[ max_all(abs(R - R_old)/R) < 1e-4 ]]></until>
-    </group>
-    <!-- The free-surface gradient, kernel-gradient corrected (Bonet & Lok 1999) and written out
-         so that a wall image j can carry its source's eta on along the wall-normal slope
-         r(t) k_v |w| (w . d_j) / (g b_j), d_j = x_j - home_j its offset from its source. -->
-    <group name="slopes">
-      <equation field="S">sum(A_j*W(R_i))</equation>
-      <equation field="Mxx">-sum(A_j*gradW(R_i).x*r_ij.x)</equation>
-      <equation field="Mxy">-sum(A_j*gradW(R_i).x*r_ij.y)</equation>
-      <equation field="Myx">-sum(A_j*gradW(R_i).y*r_ij.x)</equation>
-      <equation field="Myy">-sum(A_j*gradW(R_i).y*r_ij.y)</equation>
-      <equation field="ge"><![CDATA[
-        sum(A_j*(eta_j - eta_i
-                 + min(t/ramp, 1)*k_v*wind_speed*((x_j.x - home_x_j)*wx + (x_j.y - home_y_j)*wy)/(g*b_j))
-            *gradW(R_i))
-      ]]></equation>
-      <equation field="gvx">grad(v.x)</equation>
-      <equation field="gvy">grad(v.y)</equation>
-    </group>
-    <!-- Momentum with the friction semi-implicit: v_new = (v + dt F) / (1 + dt g n^2 |v| / b^(4/3)).
-         F: the corrected free-surface gradient M^-1 ge; the kernel-sum regularisation; the wind;
-         the viscosity.
-         The viscosity is that of dam_break_1d.xml (alpha c_ij h_ij (V_j / b_ij) mu_ij gradW_ij
-         on the MUSCL-reconstructed jump). -->
-    <group name="momentum">
-      <equation field="v"><![CDATA[
-        (v + dt*(
-            -g*vec(Myy*ge.x - Mxy*ge.y, Mxx*ge.y - Myx*ge.x)/(Mxx*Myy - Mxy*Myx)
-            - beta*g*sum(A_j*0.5*(b_i + b_j)*(S_i + S_j - 2)*gradW(R_i))
-            + repulsion*g*sum(V_j/(0.5*(V_i + V_j))*0.5*(b_i + b_j)/sqrt(0.5*(A_i + A_j))
-                              *max(1 - norm(r_ij)/(image0_i > 0 && (x_i.x - home_x_j)^2 + (x_i.y - home_y_j)^2 == 0
-                                                   ? min(image0_i, core*sqrt(0.5*(A_i + A_j)))
-                                                   : core*sqrt(0.5*(A_i + A_j))), 0)^2
-                              *r_ij/(norm(r_ij) + 1e-9))
-            + min(t/ramp, 1)*k_v*wind_speed*vec(wx, wy)/b
-            + dissipation*alpha*sum(
-                V_j/(0.5*(b_i + b_j))*0.5*(sqrt(g*b_i) + sqrt(g*b_j))*0.25*(R_i + R_j)
-                *min(dot(v_i - v_j, r_ij)
-                     - muscl*0.5*(minmod(r_ij.x*dot(r_ij, gvx_i) + r_ij.y*dot(r_ij, gvy_i), dot(v_i - v_j, r_ij))
-                                  + minmod(r_ij.x*dot(r_ij, gvx_j) + r_ij.y*dot(r_ij, gvy_j), dot(v_i - v_j, r_ij))), 0)
-                /(dot(r_ij, r_ij) + 0.000625*(R_i + R_j)^2)
-                *gradW(R_i))))
-        /(1 + dt*g*n^2*norm(v)/b^(4/3))
-      ]]></equation>
-    </group>
-    <group name="move">
-      <rate field="x">v</rate>
-    </group>
-  </equations>
-  <!-- A run whose speeds leave the physics is a numerical failure, not a result. -->
-  <limit field="v" max="speed_limit"/>
-  <integrator scheme="symplectic_euler" end_time="t_end">
-    <time_step>cfl*min_all(R/(sqrt(g*b) + norm(v)))</time_step>
-  </integrator>
-  <output frames="frames" fields="b, v, eta, z, V, R"/>
   <transect name="nw_se" fields="eta, b, v" from="-0.97*chord, 0.97*chord" to="0.97*chord, -0.97*chord" points="81"/>
   <transect name="east_west" fields="eta, b, v" from="-0.97*a, 0" to="0.97*a, 0" points="57"/>
   <diagnostic name="setup">max_all(eta) - min_all(eta)</diagnostic>

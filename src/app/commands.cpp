@@ -56,7 +56,10 @@ std::optional<CompiledCase> compile_case(const CommandLine& line) {
   if (model) plan = expr::compile_model(*model, diagnostics);
   print_diagnostics(diagnostics);
   if (!model || !plan) return std::nullopt;
-  return CompiledCase{std::move(*model), std::move(*plan), case_hash(*text, overrides)};
+  // The hash covers the model file too: a checkpoint of another model's run is refused.
+  std::string hashed = *text;
+  if (!model->model_source.file.empty()) hashed += read_text(model->model_source.file).value_or("");
+  return CompiledCase{std::move(*model), std::move(*plan), case_hash(hashed, overrides)};
 }
 
 int all_cores() { return std::max(1, omp_get_num_procs()); }
@@ -68,6 +71,7 @@ const char* version() { return SEICHE_VERSION; }
 int check_command(const CommandLine& line) {
   const std::optional<CompiledCase> compiled = compile_case(line);
   if (!compiled) return kInvalidInput;
+  std::fputs(describe_case_values(compiled->model).c_str(), stdout);
   std::fputs(compiled->plan.describe().c_str(), stdout);
   return kSuccess;
 }

@@ -39,13 +39,17 @@ std::string element_label(const Element* element) {
 CaseContext::CaseContext(const XmlSourceMap& map, const tinyxml2::XMLDocument& document,
                          DiagnosticSink& diagnostics)
     : map_(map), diagnostics_(diagnostics) {
+  add_document(map, document);
+}
+
+void CaseContext::add_document(const XmlSourceMap& map, const tinyxml2::XMLDocument& document) {
   // Pair tinyxml2's elements (depth first = document order) with the raw start tags.
   std::size_t next = 0;
   bool in_step = true;
   std::function<void(const Element*)> visit = [&](const Element* element) {
-    const auto& raw_elements = map_.elements();
+    const auto& raw_elements = map.elements();
     if (in_step && next < raw_elements.size() && raw_elements[next].name == element->Name())
-      raw_of_[element] = &raw_elements[next++];
+      origin_of_[element] = {&map, &raw_elements[next++]};
     else
       in_step = false;  // should not happen; positions then fall back to tinyxml2's lines
     for (const Element* c = element->FirstChildElement(); c; c = c->NextSiblingElement()) visit(c);
@@ -54,14 +58,36 @@ CaseContext::CaseContext(const XmlSourceMap& map, const tinyxml2::XMLDocument& d
     visit(root);
 }
 
+void CaseContext::alias(const Element* copy, const Element* original) {
+  const auto found = origin_of_.find(original);
+  if (found != origin_of_.end()) origin_of_[copy] = found->second;
+}
+
+bool CaseContext::written_in(const Element* element, const XmlSourceMap& map) const {
+  return &map_of(element) == &map;
+}
+
+const XmlSourceMap& CaseContext::map_of(const Element* element) const {
+  const auto found = origin_of_.find(element);
+  return found == origin_of_.end() || found->second.map == nullptr ? map_ : *found->second.map;
+}
+
+const XmlSourceMap& CaseContext::map_of(const MappedText& text) const {
+  return text.source ? *text.source : map_;
+}
+
+SourceText CaseContext::source_text(const MappedText& text) const {
+  return to_source_text(text, map_of(text));
+}
+
 const RawElement* CaseContext::raw(const Element* element) const {
-  const auto found = raw_of_.find(element);
-  return found == raw_of_.end() ? nullptr : found->second;
+  const auto found = origin_of_.find(element);
+  return found == origin_of_.end() ? nullptr : found->second.raw;
 }
 
 SourceLocation CaseContext::where(const Element* element) const {
-  if (const RawElement* raw_element = raw(element)) return map_.location(raw_element->offset);
-  return {map_.file(), element->GetLineNum(), 0};
+  if (const RawElement* raw_element = raw(element)) return map_of(element).location(raw_element->offset);
+  return {map_of(element).file(), element->GetLineNum(), 0};
 }
 
 void CaseContext::error(const Element* element, const std::string& message) {
@@ -78,7 +104,8 @@ void CaseContext::error_in(const MappedText& text, std::size_t offset, const std
   }
   const std::size_t file_offset =
       offset < text.file_offsets.size() ? text.file_offsets[offset] : text.end_offset;
-  diagnostics_.error(map_.location(file_offset), message, map_.line_text(file_offset));
+  const XmlSourceMap& map = map_of(text);
+  diagnostics_.error(map.location(file_offset), message, map.line_text(file_offset));
 }
 
 void CaseContext::error_at_attribute(const Element* element, const char* name,
@@ -88,7 +115,8 @@ void CaseContext::error_at_attribute(const Element* element, const char* name,
       if (attribute.name != name) continue;
       const std::size_t offset =
           attribute.value.file_offsets.empty() ? attribute.name_offset : attribute.value.file_offsets[0];
-      diagnostics_.error(map_.location(offset), message, map_.line_text(offset));
+      const XmlSourceMap& map = map_of(element);
+      diagnostics_.error(map.location(offset), message, map.line_text(offset));
       return;
     }
   }
@@ -98,7 +126,11 @@ void CaseContext::error_at_attribute(const Element* element, const char* name,
 MappedText CaseContext::attribute_text(const Element* element, const char* name) const {
   if (const RawElement* raw_element = raw(element))
     for (const RawAttribute& attribute : raw_element->attributes)
-      if (attribute.name == name) return attribute.value;
+      if (attribute.name == name) {
+        MappedText text = attribute.value;
+        text.source = &map_of(element);
+        return text;
+      }
   MappedText text;
   if (const char* value = element->Attribute(name)) {
     text.text = value;
@@ -109,7 +141,11 @@ MappedText CaseContext::attribute_text(const Element* element, const char* name)
 }
 
 MappedText CaseContext::content(const Element* element) const {
-  if (const RawElement* raw_element = raw(element)) return trimmed(raw_element->content);
+  if (const RawElement* raw_element = raw(element)) {
+    MappedText text = trimmed(raw_element->content);
+    text.source = &map_of(element);
+    return text;
+  }
   MappedText text;
   if (const char* value = element->GetText()) text.text = value;
   return trimmed(text);
@@ -117,8 +153,9 @@ MappedText CaseContext::content(const Element* element) const {
 
 SourceText CaseContext::expression(const Element* element) const {
   const MappedText text = content(element);
-  SourceText source = to_source_text(text, map_);
-  if (text.file_offsets.empty() && raw(element) == nullptr) source.start = {map_.file(), element->GetLineNum(), 0};
+  SourceText source = source_text(text);
+  if (text.file_offsets.empty() && raw(element) == nullptr)
+    source.start = {map_of(element).file(), element->GetLineNum(), 0};
   return source;
 }
 

@@ -21,12 +21,25 @@ namespace seiche::case_reader {
 using Element = tinyxml2::XMLElement;
 using Vector3 = std::array<double, 3>;
 
+/// Elements may come from several files (a case and its model): each element knows the source
+/// map of its file, so every position and caret points into the file the text was written in.
 class CaseContext {
  public:
+  /// `document` is the case file's parsed text, `map` its raw positions.
   CaseContext(const XmlSourceMap& map, const tinyxml2::XMLDocument& document,
               DiagnosticSink& diagnostics);
 
+  /// Adds another file's elements (a model's), paired with their positions in `map`.
+  void add_document(const XmlSourceMap& map, const tinyxml2::XMLDocument& document);
+  /// `copy` (an element cloned into the merged case) takes the file position of `original`.
+  void alias(const Element* copy, const Element* original);
+  /// True when the element was written in the file of `map`.
+  bool written_in(const Element* element, const XmlSourceMap& map) const;
+
+  /// The case file's map.
   const XmlSourceMap& map() const { return map_; }
+  /// A SourceText for the compiler from text read by content() or attribute_text().
+  SourceText source_text(const MappedText& text) const;
   DiagnosticSink& diagnostics() { return diagnostics_; }
   ParameterScope& parameters() { return parameters_; }
   int dimension = 2;
@@ -68,10 +81,20 @@ class CaseContext {
  private:
   bool check_bound(double value, const case_schema::AttributeSchema& schema, const Element* element,
                    const char* name);
+  /// Where an element was written: its file's map and its start tag there.
+  struct Origin {
+    const XmlSourceMap* map = nullptr;
+    const RawElement* raw = nullptr;
+  };
+  /// The map of the file `element` was written in (the case file's when unknown).
+  const XmlSourceMap& map_of(const Element* element) const;
+  /// The map a piece of text was read from.
+  const XmlSourceMap& map_of(const MappedText& text) const;
+
   const XmlSourceMap& map_;
   DiagnosticSink& diagnostics_;
   ParameterScope parameters_;
-  std::unordered_map<const Element*, const RawElement*> raw_of_;
+  std::unordered_map<const Element*, Origin> origin_of_;
 };
 
 /// Elements named `name` directly inside `parent`, in order.

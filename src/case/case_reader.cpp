@@ -5,10 +5,13 @@
 #include <tinyxml2.h>
 
 #include <filesystem>
+#include <memory>
 #include <fstream>
 #include <sstream>
 
+#include "merge_model.hpp"
 #include "model_builder.hpp"
+#include "model_file.hpp"
 #include "seiche/case/lattice.hpp"
 #include "structure_check.hpp"
 
@@ -69,6 +72,87 @@ std::string xml_error_message(const tinyxml2::XMLDocument& document) {
   return "malformed XML: " + what;
 }
 
+/// Parses `text`; returns its root element when it is <`root_name`>, else reports and returns null.
+const Element* parse_root(tinyxml2::XMLDocument& document, const std::string& text,
+                          const std::string& file_name, const std::string& root_name,
+                          DiagnosticSink& diagnostics) {
+  if (document.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+    diagnostics.error({file_name, document.ErrorLineNum(), 0}, xml_error_message(document));
+    return nullptr;
+  }
+  const Element* root = document.RootElement();
+  if (root == nullptr || root->Name() != root_name) {
+    diagnostics.error({file_name, root ? root->GetLineNum() : 1, 0},
+                      "the root element must be <" + root_name + ">, not <" +
+                          (root ? root->Name() : "") + ">");
+    return nullptr;
+  }
+  return root;
+}
+
+/// A model file, parsed, with its positions; it must outlive the reading of the case.
+struct LoadedModel {
+  ModelSource source;
+  std::string text;
+  tinyxml2::XMLDocument document;
+  std::unique_ptr<case_reader::XmlSourceMap> map;
+  const Element* root = nullptr;
+  std::string label() const { return "model '" + source.name + "' (" + source.file + ")"; }
+};
+
+/// Finds, reads, parses and structurally checks the model `case_root` names; its errors are
+/// followed by "note: used by CASE:LINE". Returns false when the case cannot be read on.
+bool load_model(const Element* case_root, const std::string& case_file, CaseContext& context,
+                LoadedModel& loaded) {
+  loaded.source.name = context.word(case_root, "model");
+  loaded.source.used_at = context.where(case_root);
+  std::vector<std::string> searched;
+  loaded.source.file = case_reader::find_model_file(loaded.source.name, case_file, searched);
+  if (loaded.source.file.empty()) {
+    std::string message = "model '" + loaded.source.name + "' not found (looked for ";
+    for (std::size_t k = 0; k < searched.size(); ++k) message += (k ? ", " : "") + searched[k];
+    context.error_at_attribute(case_root, "model", message + ")");
+    return false;
+  }
+  DiagnosticSink& diagnostics = context.diagnostics();
+  diagnostics.note_inclusion(loaded.source.file,
+                             "used by " + case_file + ":" + std::to_string(loaded.source.used_at.line));
+  std::ifstream file(loaded.source.file, std::ios::binary);
+  std::ostringstream text;
+  text << file.rdbuf();
+  loaded.text = text.str();
+  loaded.root = parse_root(loaded.document, loaded.text, loaded.source.file, "model", diagnostics);
+  if (loaded.root == nullptr) return false;
+  loaded.map = std::make_unique<case_reader::XmlSourceMap>(loaded.source.file, loaded.text);
+  context.add_document(*loaded.map, loaded.document);
+  const int errors_before = diagnostics.error_count();
+  case_reader::check_structure(loaded.root, *case_schema::find_element("model", ""), context);
+  loaded.source.doc = context.word(loaded.root, "doc");
+  if (!case_reader::child(loaded.root, "integrator"))
+    context.error(loaded.root, "<model> needs an <integrator> (time integration)");
+  if (const Element* block = case_reader::child(loaded.root, "parameters"))
+    for (const Element* set : case_reader::children(block, "set"))
+      context.error(set, "<set> belongs in a case (it gives a model parameter its value); a model "
+                         "declares <parameter> and <input>");
+  const std::string dimension = context.word(case_root, "dimension");
+  if (!dimension.empty() && dimension != context.word(loaded.root, "dimension"))
+    context.error_at_attribute(case_root, "dimension",
+                               "the case says dimension=\"" + dimension + "\" but " + loaded.label() +
+                                   " is " + context.word(loaded.root, "dimension") + "D");
+  return diagnostics.error_count() == errors_before;
+}
+
+/// What a case without a model must hold itself; returns false when nothing more can be read.
+bool check_case_without_model(const Element* root, CaseContext& context) {
+  if (!case_reader::child(root, "integrator"))
+    context.error(root, "<case> needs an <integrator> (time integration), or a model=\"...\" "
+                        "that holds one");
+  if (!context.word(root, "dimension").empty()) return true;
+  context.error(root, "<case> needs attribute 'dimension' (1, 2 or 3), or a model=\"...\" "
+                      "whose model gives it");
+  return false;
+}
+
 }  // namespace
 
 std::optional<std::pair<std::string, std::string>> split_override(const std::string& assignment) {
@@ -85,25 +169,26 @@ std::optional<Model> read_case_text(const std::string& text, const std::string& 
                                     const CaseOverrides& overrides, DiagnosticSink& diagnostics) {
   const int errors_before = diagnostics.error_count();
   tinyxml2::XMLDocument document;
-  if (document.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-    diagnostics.error({file_name, document.ErrorLineNum(), 0}, xml_error_message(document));
-    return std::nullopt;
-  }
-  const Element* root = document.RootElement();
-  if (root == nullptr || std::string(root->Name()) != "case") {
-    diagnostics.error({file_name, root ? root->GetLineNum() : 1, 0},
-                      std::string("the root element must be <case>, not <") +
-                          (root ? root->Name() : "") + ">");
-    return std::nullopt;
-  }
+  const Element* root = parse_root(document, text, file_name, "case", diagnostics);
+  if (root == nullptr) return std::nullopt;
 
   const case_reader::XmlSourceMap map(file_name, text);
   CaseContext context(map, document, diagnostics);
-  check_structure(root, case_schema::elements().front(), context);
+  check_structure(root, *case_schema::find_element("case", ""), context);
 
   Model model;
   model.file = file_name;
   model.name = std::filesystem::path(file_name).stem().string();
+  // A case with a model is read as the merged <case> of the two files (merge_model.hpp).
+  LoadedModel loaded;
+  tinyxml2::XMLDocument merged;
+  if (context.present(root, "model")) {
+    if (!load_model(root, file_name, context, loaded)) return std::nullopt;
+    model.model_source = loaded.source;
+    root = merge_case_with_model(root, loaded.root, loaded.label(), merged, context);
+  } else if (!check_case_without_model(root, context)) {
+    return std::nullopt;
+  }
   const std::string dimension = context.word(root, "dimension");
   if (dimension == "1" || dimension == "2" || dimension == "3") {
     model.dimension = std::stoi(dimension);

@@ -66,6 +66,13 @@ void read_declarations(const Element* root, CaseContext& context, Model& model) 
                                        "); an expression could not tell them apart");
         continue;
       }
+      if (const NamedExpression* input = model.find_input(name)) {
+        context.error_at_attribute(element, "name",
+                                   "field '" + name + "' has the name of an input (" + input->where.file +
+                                       ":" + std::to_string(input->where.line) +
+                                       "); an expression could not tell them apart");
+        continue;
+      }
       FieldDecl field;
       field.name = name;
       field.type = context.word(element, "type") == "vector" ? FieldType::Vector : FieldType::Scalar;

@@ -6,6 +6,31 @@
 namespace seiche::case_reader {
 namespace {
 
+/// <let name="...">: checked against every name it could be confused with.
+void read_let(const Element* item, CaseContext& context, const Model& model, EquationGroup& group) {
+  Let let;
+  let.before = group.equations.size();
+  let.expression.name = context.word(item, "name");
+  let.expression.doc = context.word(item, "doc");
+  let.expression.where = context.where(item);
+  let.expression.expression = context.expression(item);
+  const std::string& name = let.expression.name;
+  if (name.empty()) return;  // reported by the structure check
+  std::string clash = ParameterScope::why_name_is_invalid(name);
+  if (clash.empty() && model.find_parameter(name)) clash = "'" + name + "' is a parameter";
+  if (clash.empty() && model.find_input(name)) clash = "'" + name + "' is an input of the model";
+  if (clash.empty() && (model.find_field(name) || name == "x")) clash = "'" + name + "' is a field";
+  for (const Let& earlier : group.lets)
+    if (clash.empty() && earlier.expression.name == name)
+      clash = "group '" + group.name + "' already has a <let> '" + name + "' (line " +
+              std::to_string(earlier.expression.where.line) + ")";
+  if (!clash.empty()) {
+    context.error_at_attribute(item, "name", "bad <let> name: " + clash);
+    return;
+  }
+  group.lets.push_back(std::move(let));
+}
+
 void read_section(const Element* section, bool runs_every_step, CaseContext& context, Model& model,
                   std::vector<EquationGroup>& groups) {
   std::map<std::string, const Element*> first;
@@ -41,6 +66,10 @@ void read_section(const Element* section, bool runs_every_step, CaseContext& con
       const std::string kind = item->Name();
       if (kind == "until") {
         group.until = context.expression(item);
+        continue;
+      }
+      if (kind == "let") {
+        read_let(item, context, model, group);
         continue;
       }
       if (kind != "equation" && kind != "rate") continue;  // unknown: reported already

@@ -15,6 +15,11 @@ AttributeSchema optional(std::string_view name, ValueType type, std::string_view
                          std::string_view doc, Bound bound = Bound::None) {
   return {name, type, false, default_value, {}, bound, doc};
 }
+/// A choice that may be absent (no default value: the reader decides what absence means).
+AttributeSchema optional_choice(std::string_view name, std::vector<std::string_view> allowed,
+                                std::string_view doc) {
+  return {name, T::Choice, false, "", std::move(allowed), Bound::None, doc};
+}
 AttributeSchema choice(std::string_view name, std::vector<std::string_view> allowed,
                        std::string_view default_value, std::string_view doc) {
   return {name, T::Choice, default_value.empty(), default_value, std::move(allowed), Bound::None,
@@ -30,24 +35,46 @@ const std::vector<std::string_view> axis_names = {"x", "y", "z"};
 std::vector<ElementSchema> make_elements() {
   return {
       {"case", {}, Occurs::Once, "", Content::Empty,
-       "The root element: one simulation case.",
-       {choice("dimension", {"1", "2", "3"}, "", "Space dimension: the number of components of "
-                                                  "every vector (positions, vector fields, points).")}},
+       "The root element of a case file: one simulation case.",
+       {optional_choice("dimension", {"1", "2", "3"},
+                        "Space dimension: the number of components of every vector (positions, "
+                        "vector fields, points). Required without a model; with one, the model's "
+                        "(and, when given, it must agree)."),
+        optional("model", T::Text, "",
+                 "The model the case uses: a name NAME (the file NAME.xml, looked up beside the "
+                 "case, then in SEICHE_MODEL_PATH, then in the models/ folder) or a path ending "
+                 "in .xml, relative to the case file.")}},
+      {"model", {}, Occurs::Once, "", Content::Empty,
+       "The root element of a model file: parameters, inputs, fields, initial values, equation "
+       "groups, limits, diagnostics and the integrator, for cases to use.",
+       {choice("dimension", {"1", "2", "3"}, "", "Space dimension of every case that uses it."),
+        optional("doc", T::Text, "", "What the model is, in a line.")}},
 
-      {"parameters", {"case"}, Occurs::Optional, "", Content::Empty,
+      {"parameters", {"case", "model"}, Occurs::Optional, "", Content::Empty,
        "Named numbers usable in every numeric attribute and every expression.", {}},
       {"parameter", {"parameters"}, Occurs::Many, "", Content::Parameter,
        "A parameter; its text is a parameter expression that may use earlier parameters. "
-       "`--set NAME=VALUE` replaces the text.",
+       "`--set NAME=VALUE` replaces the text. In a model, a parameter without text is one "
+       "every case must <set>.",
        {required("name", T::Name, "The parameter's name (unique; not a field name)."),
         optional("doc", T::Text, "", "What the parameter means, with its unit.")}},
+      {"input", {"parameters"}, Occurs::Many, "", Content::Expression,
+       "A model's named expression that a case may <set> (e.g. the bed z(x)); its text is the "
+       "default, and without text every case must set it. Every expression of the model and the "
+       "case may use it by name (docs/models.md).",
+       {required("name", T::Name, "The input's name (unique among parameters, inputs and fields)."),
+        optional("doc", T::Text, "", "What the input means, with its unit.")}},
+      {"set", {"parameters"}, Occurs::Many, "", Content::Parameter,
+       "In a case with a model: the value of one of the model's parameters (a parameter "
+       "expression) or inputs (an expression), replacing its default.",
+       {required("name", T::Name, "The model parameter or input it sets.")}},
 
       {"domain", {"case"}, Occurs::Once, "", Content::Empty,
        "The box every particle must stay in (a particle leaving it stops the run).",
        {required("lower", T::Vector, "Lower corner."),
         required("upper", T::Vector, "Upper corner (greater than lower on every axis).")}},
 
-      {"sph", {"case"}, Occurs::Optional, "", Content::Empty,
+      {"sph", {"case", "model"}, Occurs::Optional, "", Content::Empty,
        "Defaults of the neighbour operators (grad, div, laplace); each operator may override them.",
        {choice("kernel", kernel_names, "wendland_c2", "The SPH kernel."),
         optional("radius", T::Name, "R", "The field holding each particle's support radius (R = 2h)."),
@@ -55,7 +82,7 @@ std::vector<ElementSchema> make_elements() {
         choice("pair", {"i", "j", "mean", "max"}, "i",
                "The support radius a pair i-j uses: R_i, R_j, their mean or their maximum.")}},
 
-      {"fields", {"case"}, Occurs::Optional, "", Content::Empty,
+      {"fields", {"case", "model"}, Occurs::Optional, "", Content::Empty,
        "The per-particle fields (besides the built-in position `x` and `id`).", {}},
       {"field", {"fields"}, Occurs::Many, "", Content::Empty, "A per-particle field.",
        {required("name", T::Name, "The field's name (unique; not a parameter name)."),
@@ -89,7 +116,7 @@ std::vector<ElementSchema> make_elements() {
       {"region", {"particles"}, Occurs::Optional, "shape", Content::Expression,
        "The domain box's lattice points where the expression (of `x` and parameters) is non-zero.",
        {}},
-      {"initial", {"particles"}, Occurs::Many, "", Content::Expression,
+      {"initial", {"particles", "model"}, Occurs::Many, "", Content::Expression,
        "An initial value, evaluated per particle in order (of `x`, parameters and fields set "
        "before it).",
        {required("field", T::Name, "The declared field it sets.")}},
@@ -107,9 +134,9 @@ std::vector<ElementSchema> make_elements() {
        "Both domain faces normal to an axis are mirror walls.",
        {choice("axis", axis_names, "", "The axis (below the dimension).")}},
 
-      {"initialise", {"case"}, Occurs::Optional, "", Content::Empty,
+      {"initialise", {"case", "model"}, Occurs::Optional, "", Content::Empty,
        "Equation groups run once at t = 0, after the initial values.", {}},
-      {"equations", {"case"}, Occurs::Optional, "", Content::Empty,
+      {"equations", {"case", "model"}, Occurs::Optional, "", Content::Empty,
        "Equation groups run every time step, in order.", {}},
       {"group", {"initialise", "equations"}, Occurs::Many, "", Content::Empty,
        "Equations run in order over one particle set; optionally iterated until a test holds.",
@@ -124,10 +151,16 @@ std::vector<ElementSchema> make_elements() {
       {"rate", {"group"}, Occurs::Many, "", Content::Expression,
        "A time derivative d(field)/dt = expression, advanced by the integrator (not in <initialise>).",
        {required("field", T::Name, "The declared field (or `x`) it advances.")}},
+      {"let", {"group"}, Occurs::Many, "", Content::Expression,
+       "A named sub-expression: the equations after it in its group (and the group's <until>) "
+       "may use its name for its value.",
+       {required("name", T::Name, "Its name (not a parameter's, an input's or a field's)."),
+        optional("doc", T::Text, "", "What it means, with its unit.")}},
       {"until", {"group"}, Occurs::Optional, "", Content::Expression,
        "The stop test of an iterated group: iterate until it is non-zero.", {}},
 
-      {"integrator", {"case"}, Occurs::Once, "", Content::Empty, "Time integration.",
+      {"integrator", {"case", "model"}, Occurs::Optional, "", Content::Empty,
+       "Time integration (exactly once: in the model, or in a case without one).",
        {choice("scheme", {"symplectic_euler", "heun"}, "symplectic_euler",
                "Symplectic Euler (seed eq. 16) or Heun's second-order scheme."),
         required("end_time", T::Number, "When the run ends.", Bound::Positive),
@@ -135,7 +168,8 @@ std::vector<ElementSchema> make_elements() {
       {"time_step", {"integrator"}, Occurs::Once, "", Content::Expression,
        "The time step, e.g. a CFL condition over global reductions.", {}},
 
-      {"output", {"case"}, Occurs::Optional, "", Content::Empty, "What is written, and when.",
+      {"output", {"case", "model"}, Occurs::Optional, "", Content::Empty,
+       "What is written, and when (a case's replaces its model's).",
        {optional("frames", T::Integer, "10",
                  "Output frames after the initial one, evenly spaced to end_time.", Bound::AtLeastOne),
         optional("fields", T::Names, "", "Fields written (default: every declared field)."),
@@ -153,10 +187,10 @@ std::vector<ElementSchema> make_elements() {
         required("from", T::Vector, "The first point."),
         required("to", T::Vector, "The last point."),
         required("points", T::Integer, "How many points, ends included.", Bound::AtLeastTwo)}},
-      {"diagnostic", {"case"}, Occurs::Many, "", Content::Expression,
+      {"diagnostic", {"case", "model"}, Occurs::Many, "", Content::Expression,
        "An extra column of diagnostics.csv: a scalar expression of global reductions.",
        {required("name", T::Name, "The column's name (unique; not a built-in column).")}},
-      {"limit", {"case"}, Occurs::Many, "", Content::Empty,
+      {"limit", {"case", "model"}, Occurs::Many, "", Content::Empty,
        "A bound on a field, checked after every step: a particle outside it stops the run as a "
        "numerical failure (exit code 3) and the last good state is written.",
        {required("field", T::Name, "The declared field (or `x`) it bounds; for a vector field, its norm."),

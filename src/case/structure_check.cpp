@@ -91,6 +91,15 @@ void check_attributes(const Element* element, const schema::ElementSchema& eleme
   }
 }
 
+/// A model's <parameter> or <input> without text has no default: every case must <set> it.
+bool may_be_left_to_the_case(const Element* element) {
+  const std::string name = element->Name();
+  if (name != "parameter" && name != "input") return false;
+  const tinyxml2::XMLNode* block = element->Parent();
+  const tinyxml2::XMLNode* root = block ? block->Parent() : nullptr;
+  return root && root->ToElement() && std::string(root->ToElement()->Name()) == "model";
+}
+
 void check_text(const Element* element, const schema::ElementSchema& element_schema,
                 CaseContext& context) {
   if (element_schema.content == schema::Content::Empty) {
@@ -104,7 +113,7 @@ void check_text(const Element* element, const schema::ElementSchema& element_sch
         break;
       }
     }
-  } else if (context.content(element).text.empty()) {
+  } else if (context.content(element).text.empty() && !may_be_left_to_the_case(element)) {
     context.error(element, label(element->Name()) + " needs " +
                                (element_schema.content == schema::Content::Parameter
                                     ? "a value (a parameter expression)"

@@ -211,6 +211,7 @@ MappedText trimmed(const MappedText& text) {
     result.file_offsets.assign(text.file_offsets.begin() + begin, text.file_offsets.begin() + end);
   result.end_offset = end < text.text.size() && !text.file_offsets.empty() ? text.file_offsets[end]
                                                                            : text.end_offset;
+  result.source = text.source;
   return result;
 }
 

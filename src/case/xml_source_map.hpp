@@ -18,6 +18,7 @@ struct MappedText {
   std::string text;
   std::vector<std::size_t> file_offsets;  ///< one per character of `text`; empty: unknown
   std::size_t end_offset = 0;             ///< file offset just past the text
+  const class XmlSourceMap* source = nullptr;  ///< the file the offsets refer to; null: unknown
 };
 
 struct RawAttribute {

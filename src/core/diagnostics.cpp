@@ -57,13 +57,29 @@ std::string format(const Diagnostic& d) {
 }
 
 void DiagnosticSink::error(SourceLocation where, std::string message, std::string source_line) {
-  diagnostics_.push_back({Severity::Error, std::move(where), std::move(message), std::move(source_line)});
+  diagnostics_.push_back({Severity::Error, where, std::move(message), std::move(source_line)});
   ++error_count_;
+  add_inclusion_note(where);
 }
 
 void DiagnosticSink::warning(SourceLocation where, std::string message, std::string source_line) {
-  diagnostics_.push_back(
-      {Severity::Warning, std::move(where), std::move(message), std::move(source_line)});
+  diagnostics_.push_back({Severity::Warning, where, std::move(message), std::move(source_line)});
+  add_inclusion_note(where);
+}
+
+void DiagnosticSink::note_inclusion(const std::string& file, std::string note) {
+  inclusion_notes_.emplace_back(file, std::move(note));
+}
+
+void DiagnosticSink::add_inclusion_note(const SourceLocation& where) {
+  for (const auto& [file, note] : inclusion_notes_) {
+    if (file != where.file) continue;
+    Diagnostic diagnostic;
+    diagnostic.severity = Severity::Note;
+    diagnostic.where.file = file;
+    diagnostic.message = note;
+    diagnostics_.push_back(std::move(diagnostic));
+  }
 }
 
 void DiagnosticSink::error_at(const SourceText& source, std::size_t offset, std::string message) {

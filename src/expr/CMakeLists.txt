@@ -9,6 +9,7 @@ add_library(seiche_expr
   fold.cpp
   fragment.cpp
   lowering.cpp
+  named_expressions.cpp
   schedule.cpp
   compiler.cpp
   plan.cpp

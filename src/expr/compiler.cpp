@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "lowering.hpp"
+#include "named_expressions.hpp"
 #include "parser.hpp"
 #include "schedule.hpp"
 #include "sema.hpp"
@@ -48,20 +49,12 @@ class ModelCompiler {
     for (std::size_t s = 0; s < model_.particle_sets.size(); ++s)
       for (const Equation& e : model_.particle_sets[s].initial_values)
         initial_values[s].list.emplace_back(&e, check_equation(e));
-    for (std::size_t g = 0; g < model_.initial_groups.size(); ++g) {
-      set_of(model_.initial_groups[g]);
-      for (const Equation& e : model_.initial_groups[g].equations) initial_groups[g].list.emplace_back(&e, check_equation(e));
-    }
-    for (std::size_t g = 0; g < model_.groups.size(); ++g) {
-      set_of(model_.groups[g]);
-      for (const Equation& e : model_.groups[g].equations) groups[g].list.emplace_back(&e, check_equation(e));
-    }
-    std::vector<Parsed> untils(model_.groups.size());
-    for (std::size_t g = 0; g < model_.groups.size(); ++g)
-      if (model_.groups[g].until) untils[g] = check(*model_.groups[g].until, Context::Uniform, true);
     std::vector<Parsed> initial_untils(model_.initial_groups.size());
     for (std::size_t g = 0; g < model_.initial_groups.size(); ++g)
-      if (model_.initial_groups[g].until) initial_untils[g] = check(*model_.initial_groups[g].until, Context::Uniform, true);
+      check_group(model_.initial_groups[g], initial_groups[g].list, initial_untils[g]);
+    std::vector<Parsed> untils(model_.groups.size());
+    for (std::size_t g = 0; g < model_.groups.size(); ++g)
+      check_group(model_.groups[g], groups[g].list, untils[g]);
     Parsed time_step;
     if (!model_.integrator.time_step.text.empty()) time_step = check(model_.integrator.time_step, Context::Uniform, true);
     std::vector<Parsed> columns;
@@ -220,6 +213,7 @@ class ModelCompiler {
     symbols_.radius_field = model_.sph.radius_field;
     symbols_.volume_field = model_.sph.volume_field;
     symbols_.pair_radius = model_.sph.pair_radius;
+    declare_inputs();
   }
 
   int set_of(const EquationGroup& group) {
@@ -235,10 +229,43 @@ class ModelCompiler {
     return 0;
   }
 
+  /// The model's inputs, each usable by the expressions after it.
+  void declare_inputs() {
+    for (const NamedExpression& input : model_.inputs) declare_named(input);
+  }
+
+  /// Parses `named`, writes out the names above it, checks it on its own as a per-particle
+  /// expression (so that its errors point into its own text) and makes its name usable.
+  void declare_named(const NamedExpression& named) {
+    NodePointer tree = parse_expression(named.expression, diagnostics_);
+    if (tree && !substitute_named(tree, named.expression)) tree.reset();
+    // The check annotates the tree; uses copy only its syntax (NamedExpressions::instantiate).
+    if (tree && check_expression(*tree, Context::Pointwise, symbols_, named.expression, diagnostics_) ==
+                    ValueType::Invalid)
+      tree.reset();
+    named_.add(named.name, std::move(tree));
+  }
+
+  /// Writes out the uses of named expressions in `root`; false (reported) when that fails.
+  bool substitute_named(NodePointer& root, const SourceText& source) {
+    if (!named_.substitute(root, symbols_)) {
+      if (root->height > kMaxExpressionHeight)
+        diagnostics_.error_at(source, 0, "expression nested too deeply (more than " +
+                                             std::to_string(kMaxExpressionHeight) +
+                                             " levels) once its inputs are written out");
+      return false;
+    }
+    return true;
+  }
+
   Parsed check(const SourceText& source, Context context, bool report) {
     Parsed parsed;
     parsed.root = parse_expression(source, diagnostics_);
     if (!parsed.root) return parsed;
+    if (!substitute_named(parsed.root, source)) {
+      parsed.root.reset();
+      return parsed;
+    }
     parsed.type = check_expression(*parsed.root, context, symbols_, source, diagnostics_);
     if (report && context == Context::Uniform && parsed.type == ValueType::Vector) {
       diagnostics_.error_at(source, 0, "this expression must be a scalar, but it is a vector");
@@ -246,6 +273,24 @@ class ModelCompiler {
     }
     if (parsed.type == ValueType::Invalid) parsed.root.reset();
     return parsed;
+  }
+
+  /// A group's equations and <until>, each seeing the group's <let>s written before it.
+  void check_group(const EquationGroup& group, std::vector<std::pair<const Equation*, Parsed>>& equations,
+                   Parsed& until) {
+    set_of(group);
+    std::size_t next_let = 0;
+    auto declare_lets_before = [&](std::size_t position) {
+      for (; next_let < group.lets.size() && group.lets[next_let].before <= position; ++next_let)
+        declare_named(group.lets[next_let].expression);
+    };
+    for (std::size_t k = 0; k < group.equations.size(); ++k) {
+      declare_lets_before(k);
+      equations.emplace_back(&group.equations[k], check_equation(group.equations[k]));
+    }
+    declare_lets_before(group.equations.size());
+    if (group.until) until = check(*group.until, Context::Uniform, true);
+    for (const Let& let : group.lets) named_.remove(let.expression.name);
   }
 
   Parsed check_equation(const Equation& equation) {
@@ -373,6 +418,7 @@ class ModelCompiler {
   Symbols symbols_;
   plan::Plan plan_;
   Lowering lowering_;
+  NamedExpressions named_;
   std::vector<std::pair<std::size_t, int>> until_slots_;
 };
 

@@ -92,6 +92,10 @@ std::vector<Register> Lowering::lower(const Node& node, CodeBuilder& code, Mode 
     }
     case Node::Kind::Ternary: {
       const Register condition = lower(*node.children[0], code, mode, hoist, set, out)[0];
+      // A condition known when the case is compiled (of parameters only, e.g. a model's switch)
+      // selects its branch here: the other is not computed at all.
+      if (double known = 0; code.is_constant(condition, &known))
+        return lower(*node.children[known != 0 ? 1 : 2], code, mode, hoist, set, out);
       const std::vector<Register> then_value = lower(*node.children[1], code, mode, hoist, set, out);
       const std::vector<Register> else_value = lower(*node.children[2], code, mode, hoist, set, out);
       std::vector<Register> value;

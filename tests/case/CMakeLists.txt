@@ -10,3 +10,9 @@ seiche_add_test(test_case
     source_position_test.cpp
   LIBS seiche_case
   LABELS case)
+
+# Model files: reading needs the compiler too (errors inside a model's expressions).
+seiche_add_test(test_model_files
+  SOURCES model_file_test.cpp let_test.cpp
+  LIBS seiche_case seiche_expr
+  LABELS case)

@@ -36,7 +36,9 @@ TEST(CaseSchemaReference, EveryElementAndAttributeIsDocumented) {
     EXPECT_NE(reference.find("| `<" + std::string(element.name) + ">` |"), std::string::npos);
     for (const schema::AttributeSchema& attribute : element.attributes) {
       EXPECT_FALSE(attribute.doc.empty()) << element.name << "." << attribute.name;
-      if (attribute.type == schema::ValueType::Choice && !attribute.required) {
+      // An optional choice has an allowed default, or none (absent: the reader decides, e.g.
+      // <case dimension> comes from the model).
+      if (attribute.type == schema::ValueType::Choice && !attribute.required && !attribute.default_value.empty()) {
         bool allowed = false;
         for (std::string_view word : attribute.allowed) allowed = allowed || word == attribute.default_value;
         EXPECT_TRUE(allowed) << element.name << "." << attribute.name << " default not allowed";

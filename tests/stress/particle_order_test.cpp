@@ -34,10 +34,9 @@ const std::string& periodic_jittered_lake() {
         "<domain lower=\"0, 0\" upper=\"side, side\"/>"},
        {"<wall> <box lower=\"0, 0\" upper=\"side, side\"/> </wall>",
         "<periodic axis=\"x\"/> <periodic axis=\"y\"/>"},
+       // The set's own initial values follow the model's: a small pseudo-random velocity.
        {"<particles name=\"water\" spacing=\"dx\">",
-        "<particles name=\"water\" spacing=\"dx\" jitter=\"0.25\">"},
-       {"<initial field=\"R\">R0</initial>",
-        "<initial field=\"R\">R0</initial>\n"
+        "<particles name=\"water\" spacing=\"dx\" jitter=\"0.25\">\n"
         "    <initial field=\"v\">1e-4*vec(sin(id*12.9898 + 1.7), sin(id*78.233 + 0.3))</initial>"}},
       "lake_periodic_jittered.xml");
   return path;

@@ -43,6 +43,11 @@ std::optional<Model> read_case(const std::string& path, const CaseOverrides& ove
 std::optional<Model> read_case_text(const std::string& text, const std::string& file_name,
                                     const CaseOverrides& overrides, DiagnosticSink& diagnostics);
 
+/// \brief What `seiche check` prints before the plan: the case file, the model it uses, and every
+/// parameter's value and input's expression with where it comes from (the model's default, the
+/// case, --set).
+std::string describe_case_values(const Model& model);
+
 /// \brief A stable 16-digit hex hash (FNV-1a, 64 bit) of the case file text and the overrides,
 /// the same on every platform and run: checkpoints use it to refuse another case's restart.
 std::string case_hash(const std::string& file_text, const CaseOverrides& overrides);

@@ -57,6 +57,10 @@ class DiagnosticSink {
   /// An error pointing at `offset` inside an expression: file, line, column and caret.
   void error_at(const SourceText& source, std::size_t offset, std::string message);
 
+  /// Every later error or warning located in `file` is followed by the note
+  /// `FILE: note: NOTE` (e.g. "used by lake.xml:3"): the include chain of a model file.
+  void note_inclusion(const std::string& file, std::string note);
+
   bool has_errors() const { return error_count_ > 0; }
   int error_count() const { return error_count_; }
   const std::vector<Diagnostic>& all() const { return diagnostics_; }
@@ -65,7 +69,9 @@ class DiagnosticSink {
   void clear();
 
  private:
+  void add_inclusion_note(const SourceLocation& where);
   std::vector<Diagnostic> diagnostics_;
+  std::vector<std::pair<std::string, std::string>> inclusion_notes_;  ///< file, note
   int error_count_ = 0;
 };
 

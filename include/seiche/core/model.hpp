@@ -15,12 +15,41 @@ namespace seiche {
 
 enum class FieldType { Scalar, Vector };
 
+/// Where a parameter's (or an input's) text came from.
+enum class ValueOrigin {
+  Case,          ///< a <parameter> of the case file (a case without a model, or the case's own)
+  ModelDefault,  ///< the default written in the model file
+  CaseSet,       ///< a <set> of the case file
+  CommandLine,   ///< `--set NAME=VALUE`
+};
+
 /// A named value, evaluated from its expression (parameters may use earlier ones; `--set` overrides).
 struct Parameter {
   std::string name;
   double value = 0.0;
-  SourceText expression;  ///< as written in the case (or the --set text)
-  bool overridden = false;
+  SourceText expression;  ///< as written in the case or model (or the --set text)
+  bool overridden = false;  ///< set on the command line
+  ValueOrigin origin = ValueOrigin::Case;
+  bool of_model = false;  ///< declared by the model (not one of the case's own)
+  std::string doc;
+};
+
+/// A model's named expression (<input>): every expression of the model and the case may use it
+/// by name, as if its text were written there in parentheses (docs/models.md).
+struct NamedExpression {
+  std::string name;
+  SourceText expression;  ///< the default, the case's <set> or the --set text
+  ValueOrigin origin = ValueOrigin::ModelDefault;
+  std::string doc;
+  SourceLocation where;  ///< of its declaration
+};
+
+/// The model file a case uses (<case model="...">); empty name: the case holds everything itself.
+struct ModelSource {
+  std::string name;      ///< as written in the case
+  std::string file;      ///< the file found
+  std::string doc;
+  SourceLocation used_at;  ///< the <case> element that names it
 };
 
 /// A per-particle field declared by the case. Built in and always present: `x` (position, vector)
@@ -39,6 +68,13 @@ struct Equation {
   SourceLocation where;
 };
 
+/// A named sub-expression of a group (<let>): usable by name in the equations after it in its
+/// group and in the group's <until> (docs/expressions.md, "Named sub-expressions").
+struct Let {
+  std::size_t before = 0;  ///< how many of the group's equations come before it
+  NamedExpression expression;
+};
+
 /// Equations that run in order, all over the particles of `set` (empty: the first set).
 /// Optionally iterated: run again until `until` (a scalar expression, usually of global reductions)
 /// is non-zero, at most `max_iterations` times; hitting the cap is a warning, not a failure.
@@ -46,6 +82,7 @@ struct EquationGroup {
   std::string name;
   std::string set;
   std::vector<Equation> equations;
+  std::vector<Let> lets;  ///< in order
   std::optional<SourceText> until;
   int max_iterations = 1;
   SourceLocation where;
@@ -137,7 +174,9 @@ struct Model {
   std::string file;  ///< path of the case file, for messages
   int dimension = 2;
   std::array<double, 3> domain_lower{0, 0, 0}, domain_upper{0, 0, 0};
+  ModelSource model_source;
   std::vector<Parameter> parameters;
+  std::vector<NamedExpression> inputs;
   std::vector<FieldDecl> fields;
   SphSettings sph;
   std::vector<ParticleSet> particle_sets;
@@ -151,6 +190,7 @@ struct Model {
   std::vector<FieldLimit> limits;
 
   const Parameter* find_parameter(const std::string& name) const;
+  const NamedExpression* find_input(const std::string& name) const;
   const FieldDecl* find_field(const std::string& name) const;
 };
 
