@@ -2,11 +2,11 @@
 /// \brief Compiled against native: the bytecode backend against hand-written C++ for the same
 /// work, on the same sorted particles and neighbour lists (1e6 particles in 2D, about 21
 /// neighbours each, Wendland C2, R = 2.6 dx):
-///   1. a pointwise expression: the semi-implicit friction update of numerics.md,
-///      v_new = (v + dt a) / (1 + dt g n^2 |v| / b^(4/3));
-///   2. the seed's depth summation with the bed correction (Xia et al. 2013; numerics.md, "The
-///      model"), b_i = sum_j V_j W_ij + sum_j (z_j - z_i) A_j W_ij, W at R_i;
-///   3. its momentum pair sum, free-surface form (numerics.md trap 1) plus a Monaghan-type
+///   1. a pointwise expression: the semi-implicit friction update (docs/numerics.md, "Time
+///      stepping"), v_new = (v + dt a) / (1 + dt g n^2 |v| / b^(4/3));
+///   2. the seed's depth summation with the bed correction (Xia et al. 2013; docs/numerics.md,
+///      "Depth"), b_i = sum_j V_j W_ij + sum_j (z_j - z_i) A_j W_ij, W at R_i;
+///   3. its momentum pair sum, free-surface form (docs/numerics.md trap 1) plus a Monaghan-type
 ///      artificial viscosity (Monaghan 1992, eq. 4.1, with depth in place of density):
 ///      a_i = -sum_j A_j [g (eta_j - eta_i) + Pi_ij] grad_i W_ij,
 ///      Pi_ij = -alpha cbar_ij mu_ij / bbar_ij if v_ij . x_ij < 0 else 0,
@@ -191,8 +191,8 @@ void friction_native(Scene& s, int threads) {
   }
 }
 
-/// Wendland C2 in 2D (numerics.md): W = 7/(pi R^2) t^4 (2q + 1), q = 2r/R, t = (1 - q/2)_+;
-/// F = (1/r) dW/dr = -5 * 4 * 7/(pi R^4) t^3.
+/// Wendland C2 in 2D (docs/numerics.md "Kernel"): W = 7/(pi R^2) t^4 (2q + 1), q = 2r/R,
+/// t = (1 - q/2)_+; F = (1/r) dW/dr = -5 * 4 * 7/(pi R^4) t^3.
 constexpr double kWendland2D = 7.0 / std::numbers::pi;
 
 void depth_native(Scene& s, int threads) {

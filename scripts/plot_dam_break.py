@@ -82,7 +82,8 @@ def main():
         order = np.argsort(x)
         x, b, v = x[order], b[order], v[order]
         label = args.label[k] if args.label and k < len(args.label) else path
-        interpolant = np.interp(fine, x, b)  # constant beyond the end values, as numerics.md says
+        # constant beyond the end values, as docs/numerics.md ("Accuracy baselines") says
+        interpolant = np.interp(fine, x, b)
         l1 = np.trapz(np.abs(interpolant - h_exact), fine)
         print(f"{label}: {len(x)} samples, L1 depth error {l1:.4g} m^2, mean {l1 / args.length:.4g} m")
         depth_axes.plot(x, b, ".", ms=3, label=f"{label} (L1 {l1:.3g})")

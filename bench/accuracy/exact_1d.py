@@ -1,9 +1,9 @@
 """\brief Exact 1D dam-break profiles (Stoker's wet, Ritter's dry) and their L1 errors, for the
 accuracy drivers.
 
-numerics.md ("Accuracy baselines"): L1 = integral over the domain of |f~(x) - f_exact(x)| dx, f~
-the piecewise-linear interpolant of the particle values sorted by position, held constant beyond
-the outermost particle. The integral itself is bench/pysph/depth_error.py's (exact for exact
+docs/numerics.md ("Accuracy baselines"): L1 = integral over the domain of |f~(x) - f_exact(x)|
+dx, f~ the piecewise-linear interpolant of the particle values sorted by position, held constant
+beyond the outermost particle. The integral itself is bench/pysph/depth_error.py's (exact for exact
 profiles that are polynomials of degree <= 2 between their waves, which depth and velocity of both
 solutions are), so the Seiche and PySPH scores are the same code. Here each field of a solution is
 wrapped as a "profile": an object with the `depth_branch(x, t)` and `wave_positions(t)` that
@@ -104,7 +104,7 @@ def velocity_profile(solution):
 
 
 def l1_error(positions, values, profile, time, x_min, x_max):
-    """Integral over [x_min, x_max] of |interpolant - exact| (numerics.md's L1)."""
+    """Integral over [x_min, x_max] of |interpolant - exact| (docs/numerics.md's L1)."""
     return l1_depth_error(positions, values, profile, time, x_min, x_max)
 
 

@@ -4,12 +4,12 @@ particles against their exact solutions, and the lake at rest's residual speed a
 resolutions, each timed as the whole `seiche run` process (medians of repeated runs).
 
 - dam_break_1d (1 | 0.5 m, x0 = 1 on [0, 2] m, t = 0.1 s) with --set dx=L/N, scored against
-  Stoker: L1 of depth and of velocity over [0, L] (numerics.md, "Accuracy baselines").
+  Stoker: L1 of depth and of velocity over [0, L] (docs/numerics.md, "Accuracy baselines").
 - dam_break_dry_1d (1 m column on [0, 5] m of a [0, 10] m channel, t = 0.5 s) with
   --set dx=x0/N (N particles in the column), scored against Ritter: L1 of depth over [0, L] (the
   particle solution is dry beyond its foremost particle), of velocity over the region wet in both
   [0, min(tip, exact front)], and the front position error: foremost particle minus the exact
-  front x0 + 2 cl t (numerics.md trap 4: the thin tip lags).
+  front x0 + 2 cl t (docs/numerics.md trap 4: the thin tip lags).
 - lake_at_rest (the elliptic bed, no wind) at three spacings to t_end (default 25 h): the largest
   max_speed and max_surface_deviation over all output times (diagnostics.csv).
 

@@ -34,7 +34,7 @@ def brute_force_l1(x, values, exact, begin, end, breaks, samples_per_piece=20001
 
 
 def stoker_velocity_array(stoker, time):
-    """Stoker's velocity written out again, vectorised (numerics.md's formulas)."""
+    """Stoker's velocity written out again, vectorised (docs/numerics.md's formulas)."""
     cl, x0 = stoker.celerity_left, stoker.dam_position
     u_m, c_m, s = stoker.middle_velocity, stoker.middle_celerity, stoker.shock_speed
 

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// \brief The Wendland C2 kernel in 2D written out for the hand-written steps (numerics.md, "The
-/// model"; Wendland 1995): with q = 2r/R and t = (1 - q/2)_+,
+/// \brief The Wendland C2 kernel in 2D written out for the hand-written steps (docs/numerics.md,
+/// "Kernel"; Wendland 1995): with q = 2r/R and t = (1 - q/2)_+,
 ///   W = (7/(pi R^2)) t^4 (2q + 1),   F = (1/r) dW/dr = 4 (7/(pi R^4)) (-5 t^3),
 /// so grad_i W_ij = F (x_i - x_j). Per particle i the caller computes 1/R_i once and the two
 /// scales below; per pair only q, t and a few products remain. The products are grouped as the

@@ -1,8 +1,8 @@
 """\brief Mean depth error of a particle solution against an exact depth profile.
 
-numerics.md ("Accuracy baselines"): L1 = integral over [a, b] of |b~(x) - h_exact(x)| dx, where b~ is
-the piecewise-linear interpolant of the particle depths sorted by position (held constant beyond
-the outermost particles); the mean depth error is L1 / (b - a).
+docs/numerics.md ("Accuracy baselines"): L1 = integral over [a, b] of |b~(x) - h_exact(x)| dx,
+where b~ is the piecewise-linear interpolant of the particle depths sorted by position (held
+constant beyond the outermost particles); the mean depth error is L1 / (b - a).
 
 The integral is computed exactly (to round-off), not sampled: between consecutive breakpoints
 (particle positions, the ends, and the kinks and jumps of the exact solution) b~ is linear and
@@ -36,7 +36,7 @@ def l1_depth_error(positions, depths, exact, time, x_min, x_max):
 
 
 def mean_depth_error(positions, depths, exact, time, x_min, x_max):
-    """L1 depth error divided by the domain length (numerics.md's PySPH table)."""
+    """L1 depth error divided by the domain length (docs/numerics.md's PySPH table)."""
     return l1_depth_error(positions, depths, exact, time, x_min, x_max) / (x_max - x_min)
 
 

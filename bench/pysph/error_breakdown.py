@@ -7,7 +7,8 @@ the mean particle depth of the three constant states against the exact values. I
 the 1D cubic-spline kernel sum on a uniform lattice at h = 1.5 dx, sum_k dx W(k dx, h), with
 W = (2 / (3 h)) {1 - 1.5 q^2 + 0.75 q^3 (q < 1); 0.25 (2 - q)^3 (1 <= q < 2)} (the M4 cubic
 spline, Monaghan & Lattanzio 1985, A&A 149, 135; 1D normalisation 2/3), and the mean error of the
-exact profile scaled by that sum: a summation depth carries the lattice bias (numerics.md, trap 2).
+exact profile scaled by that sum: a summation depth carries the lattice bias (docs/numerics.md,
+trap 2).
 
 Usage: error_breakdown.py [--runs OUT/runs.csv]
 """

@@ -3,7 +3,7 @@
 
 Reads OUT/runs.csv (from run_pysph.py); for each run loads PySPH's first and final output files
 with PySPH's own loader (pysph.solver.utils.load), checks that the initial state is the one this
-score assumes, and computes the mean depth error of numerics.md: the integral over [0, 2000] of
+score assumes, and computes the mean depth error of docs/numerics.md: the integral over [0, 2000] of
 |b~ - h_exact| divided by 2000, b~ the piecewise-linear interpolant of the particle depths (PySPH's
 `dw`) sorted by position, h_exact Stoker's solution at t = 50 s with g = 9.81.
 

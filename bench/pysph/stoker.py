@@ -1,7 +1,7 @@
 """\brief Stoker's exact solution of the wet-bed dam break (1D shallow water).
 
 A still column of depth hl on x < x0 and hr < hl on x > x0 (flat, frictionless bed).
-Stoker, "Water Waves" (1957), ch. 10; the form used here follows Seiche's numerics.md:
+Stoker, "Water Waves" (1957), ch. 10; the form used here follows Seiche's docs/numerics.md:
 with cl = sqrt(g hl), the middle state c_m = sqrt(g h_m) solves
 
     2 (cl - c_m) = (h_m - hr) sqrt(g (h_m + hr) / (2 h_m hr)),

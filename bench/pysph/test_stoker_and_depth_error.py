@@ -1,7 +1,7 @@
 """\brief Tests of the Stoker solution and the exact L1 depth-error integral used to score PySPH.
 
 Run: python3 -m unittest discover -s bench/pysph -p 'test_*.py'
-Every expected value is either a published check value (numerics.md) or computed independently
+Every expected value is either a published check value (docs/numerics.md) or computed independently
 (conservation laws, closed-form integrals, brute-force quadrature).
 """
 

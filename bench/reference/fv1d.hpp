@@ -1,9 +1,9 @@
 #pragma once
 /// \brief An independent 1D finite-volume shallow-water solver for the dam-break baselines of
-/// docs/numerics ("Accuracy baselines"): HLL flux (Harten, Lax & van Leer 1983) with Davis's wave
-/// speed estimates, first order or MUSCL-Hancock (van Leer 1979; Toro 2009, sec. 14.4) with the
-/// van Leer limiter on the conserved variables, explicit steps at a fixed CFL number, reflective
-/// (closed) ends, flat bed. Not part of the product.
+/// docs/numerics.md ("Accuracy baselines"): HLL flux (Harten, Lax & van Leer 1983) with Davis's
+/// wave speed estimates, first order or MUSCL-Hancock (van Leer 1979; Toro 2009, sec. 14.4) with
+/// the van Leer limiter on the conserved variables, explicit steps at a fixed CFL number,
+/// reflective (closed) ends, flat bed. Not part of the product.
 #include <functional>
 #include <vector>
 

@@ -1,4 +1,4 @@
-// fv1d: prints the L1 depth error table of docs/numerics for the 1 | 0.5 m dam break (x0 = 1 on
+// fv1d: prints the L1 depth error table of docs/numerics.md for the 1 | 0.5 m dam break (x0 = 1 on
 // [0, 2] m, t = 0.1 s) from the finite-volume reference, or writes one run's cells as CSV.
 //   fv1d                       the table for N = 100, 200, 400, 800
 //   fv1d --cells N --scheme first|muscl [--hl 1 --hr 0.5 --t-end 0.1] --csv FILE

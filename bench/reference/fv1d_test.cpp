@@ -1,5 +1,5 @@
 // The finite-volume reference against the exact Stoker solution and the baseline table of
-// docs/numerics (an independent computation), and its conservation.
+// docs/numerics.md (an independent computation), and its conservation.
 #include "reference/fv1d.hpp"
 
 #include <gtest/gtest.h>
@@ -23,7 +23,7 @@ double l1_error(Fv1dScheme scheme, int cells) {
 }
 
 TEST(ReferenceFv1d, BothSchemesConvergeAndMusclHancockIsTheMoreAccurate) {
-  // docs/reference-solvers.md compares the measured table with docs/numerics. Scheme properties:
+  // docs/reference-solvers.md compares the measured table with docs/numerics.md. Scheme properties:
   // the error falls under every refinement, at an observed L1 order between 0.7 and 1.1 (a
   // shock and a rarefaction: first order is 1 for the shock and less in the smeared fan), and the
   // second-order scheme is at least twice as accurate from N = 200 on.

@@ -1,9 +1,9 @@
 #pragma once
-/// \brief An independent grid solver of the depth-averaged lake model of docs/numerics ("The
+/// \brief An independent grid solver of the depth-averaged lake model of docs/numerics.md ("The
 /// model"), for validating the SPH lakes: a staggered Arakawa C-grid (eta at cell centres,
 /// velocity components on the faces), forward-backward explicit steps (velocity first, then the
 /// surface from the new fluxes, as the seed's symplectic Euler), closed walls on the faces between
-/// wet and dry cells. Momentum (numerics.md, seed eqs 9-16):
+/// wet and dry cells. Momentum (docs/numerics.md, seed eqs 9-16):
 ///     dv/dt = -g grad(eta) - g n^2 |v| v / b^(4/3) + r(t) k_v |w| w / b   [+ optional advection]
 /// with the friction semi-implicit, v_new = (v + dt F) / (1 + dt g n^2 |v| / b^(4/3)), the wind
 /// ramped linearly r(t) = min(t / ramp, 1) like the SPH cases, and the continuity equation in flux
@@ -35,7 +35,7 @@ struct LakeSetup {
   bool advection = true;  ///< include v . grad(v) (first-order upwind)
 };
 
-/// \brief Wind coefficient k_v of docs/numerics (Dean & Dalrymple): 1.2e-6 below 5.6 m/s, else
+/// \brief Wind coefficient k_v of docs/numerics.md (Dean & Dalrymple): 1.2e-6 below 5.6 m/s, else
 /// 1.2e-6 + 2.25e-6 (1 - 5.6/|w|)^2.
 double wind_coefficient(double wind_speed);
 

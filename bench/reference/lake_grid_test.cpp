@@ -1,5 +1,5 @@
 // The grid reference on a coarse grid (100 m cells, the full 25 h): the flat lake against its exact
-// steady state, the gyre structure docs/numerics predicts for the sloped beds, conservation and
+// steady state, the gyre structure docs/numerics.md predicts for the sloped beds, conservation and
 // the lake at rest.
 #include <gtest/gtest.h>
 
@@ -19,7 +19,7 @@ LakeSetup coarse(LakeBed bed) {
 }
 
 TEST(LakeGridWind, CoefficientMatchesTheNumericsCheckValues) {
-  // docs/numerics evaluates them at |w| = 14.142 m/s (|(-10, 10)| rounded; the unrounded speed
+  // docs/numerics.md evaluates them at |w| = 14.142 m/s (|(-10, 10)| rounded; the unrounded speed
   // gives k_v |w|^2 = 4.04178e-4).
   const double speed = 14.142;
   EXPECT_NEAR(wind_coefficient(speed), 2.0209e-6, 0.00005e-6);
@@ -89,7 +89,7 @@ TEST(LakeGridEllipse, DrivesADoubleGyreAndASetupNearLinearTheory) {
   const LakeSummary summary = summarise_lake(setup, fields);
   ASSERT_EQ(summary.gyres.size(), 2u);
   EXPECT_EQ(summary.gyres[0].sign * summary.gyres[1].sign, -1);
-  // docs/numerics: linear theory gives 4.3-4.6 cm along the NW-SE chord.
+  // docs/numerics.md: linear theory gives 4.3-4.6 cm along the NW-SE chord.
   EXPECT_GT(summary.chord_setup, 0.035);
   EXPECT_LT(summary.chord_setup, 0.05);
   EXPECT_NEAR(fields.final_volume / fields.initial_volume, 1.0, 1e-12);

@@ -1,7 +1,8 @@
 #pragma once
-/// \brief The figures a lake run is judged by (docs/numerics "What the lakes must show"): maximum
-/// speed, stream-function extrema and gyres (tests/support/stream_function), the least-squares
-/// surface plane and the surface setup along the wind's chord through the lake's centre.
+/// \brief The figures a lake run is judged by (docs/numerics.md "What the lakes must show"):
+/// maximum speed, stream-function extrema and gyres (tests/support/stream_function), the
+/// least-squares surface plane and the surface setup along the wind's chord through the lake's
+/// centre.
 #include <vector>
 
 #include "reference/lake_grid.hpp"

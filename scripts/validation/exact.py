@@ -1,4 +1,4 @@
-"""Exact solutions for the validation plots (numerics.md "Exact solutions"): Stoker's wet dam
+"""Exact solutions for the validation plots (docs/numerics.md "Exact solutions"): Stoker's wet dam
 break and Ritter's dry one. The C++ versions the tests use are tests/support/exact_solutions.*."""
 import numpy as np
 

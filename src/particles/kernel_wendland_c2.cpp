@@ -2,7 +2,7 @@
 /// \brief Wendland C2 (Wendland 1995), the seed paper's kernel. With q = 2r/R, t = (1 - q/2)_+:
 ///   2D/3D: W = a t^4 (2q + 1), a = 7/(4 pi h^2) = 7/(pi R^2) (2D), 21/(16 pi h^3) = 21/(2 pi R^3)
 ///   (3D); 1D: W = (5/(8h)) t^3 (1.5q + 1) = (5/(4R)) t^3 (1.5q + 1) (Dehnen & Aly 2012, table 1;
-///   numerics.md). Derivatives: d/dq [t^4 (2q+1)] = -5 q t^3, d/dq [t^3 (1.5q+1)] = -3 q t^2.
+///   docs/numerics.md). Derivatives: d/dq [t^4 (2q+1)] = -5 q t^3, d/dq [t^3 (1.5q+1)] = -3 q t^2.
 #include <numbers>
 
 #include "kernel_batch.hpp"

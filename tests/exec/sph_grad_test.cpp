@@ -1,7 +1,8 @@
 /// \brief Grad: grad(f) and grad_corrected(f) of a linear field f = G . x through compile_model and
 /// the executor. Corrected: exact to round-off (Bonet & Lok 1999). Plain: equals M_i G, with the
 /// moment matrix M_i = sum_j V_j grad_i W_ij (x) (x_j - x_i) computed here by a direct loop, so its
-/// error is bounded by |M_i - I|_F |G|; on regular 2D lattices the bias of numerics.md trap 2b.
+/// error is bounded by |M_i - I|_F |G|; on regular 2D lattices the bias of docs/numerics.md
+/// trap 2b.
 #include "exec/linear_fields.hpp"
 
 namespace seiche {
@@ -52,7 +53,7 @@ TEST(GradPlain, LinearFieldGivesTheMomentMatrixTimesTheGradientIn1D2DAnd3D) {
 }
 
 TEST(GradPlain, RegularLatticeBiasIn2DShrinksFromHEqual1Point3To1Point5Dx) {
-  // numerics.md trap 2b: low by 2.6 % at h = 1.3 dx, 0.3-0.8 % at h = 1.5 dx.
+  // docs/numerics.md trap 2b: low by 2.6 % at h = 1.3 dx, by less than 0.8 % at h = 1.5 dx.
   double worst[2] = {0, 0};
   const double hdx[2] = {1.3, 1.5};
   for (int k = 0; k < 2; ++k) {

@@ -1,5 +1,5 @@
 /// \brief Sum: the kernel sum sum(V_j*W(R_i)) through compile_model and the executor, against
-/// direct lattice sums computed independently, and the size of its bias (numerics.md trap 2).
+/// direct lattice sums computed independently, and the size of its bias (docs/numerics.md trap 2).
 #include "exec/operator_fixture.hpp"
 
 namespace seiche {
@@ -26,7 +26,7 @@ TEST(SumKernel, InteriorOfRegularLatticesEqualsTheDirectLatticeSumIn1D2DAnd3D) {
 }
 
 TEST(SumKernel, BiasOf1DLatticeAtHEqual1Point5DxIsAFewTenthsOfAPercent) {
-  // numerics.md trap 2: 0.3-0.6 % in 1D at h = 1.5 dx, depending on the kernel.
+  // docs/numerics.md trap 2: 0.3-0.6 % in 1D at h = 1.5 dx, depending on the kernel.
   OperatorRun run("sum(V_j*W(R_i))", FieldType::Scalar, 1, lattice_side(1), 1.5, 0.0);
   ASSERT_TRUE(run.ok());
   run.run();

@@ -35,7 +35,7 @@ TEST(Laplace, MatchesBrookshawsFormulaOnAJitteredLattice) {
 
 TEST(Laplace, OfAQuadraticIsCloseToItsExactValueInTheInterior) {
   // laplace(x^2 + y^2) = 4. On a regular lattice at h = 1.3 dx the plain form is low by the
-  // lattice's kernel bias (measured 3.8957, -2.6 %, as numerics.md's gradient bias); the bound
+  // lattice's kernel bias (measured 3.8957, -2.6 %, as docs/numerics.md's gradient bias); the bound
   // is 5 %. (Accuracy versus h/dx is studied in docs/operators.md.)
   const plan::Plan plan = compile_operator("laplace(x.x^2 + x.y^2)", FieldType::Scalar, 2);
   const double spacing = 0.1;

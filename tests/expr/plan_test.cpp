@@ -269,8 +269,9 @@ TEST(Plan, DescribeListsStagesFusedSumsAndSkippedItems) {
 namespace seiche::test {
 namespace {
 
-/// The seed's shallow-water model (numerics.md): summation depth with the bed correction and the
-/// variable radius iterated to convergence, then the well-balanced momentum and positions.
+/// The seed's shallow-water model (docs/numerics.md "The model"): summation depth with the bed
+/// correction and the variable radius iterated to convergence, then the well-balanced momentum
+/// and positions.
 Model shallow_water_model() {
   Model model = make_model({"V", "R", "b", "b_previous", "z", "A", "eta"}, {"v"});
   model.parameters.push_back({"hdx", 1.3, {"1.3", {}}, false});

@@ -185,7 +185,7 @@ INSTANTIATE_TEST_SUITE_P(EveryKernel, KernelProperties,
                          testing::ValuesIn(every_kernel_and_dimension()), case_name);
 
 TEST(WendlandC2, MatchesTheSeedFormulasInEveryDimension) {
-  // numerics.md: h = R/2, q = r/h; 2D/3D W = a (1 - q/2)^4 (2q + 1), a = 7/(4 pi h^2) and
+  // docs/numerics.md: h = R/2, q = r/h; 2D/3D W = a (1 - q/2)^4 (2q + 1), a = 7/(4 pi h^2) and
   // 21/(16 pi h^3); 1D W = 5/(8h) (1 - q/2)^3 (1.5 q + 1); 2D dW/dr = -35/(4 pi h^3) q (1 - q/2)^3.
   const double support = 0.8, h = support / 2;
   for (double q = 0.0; q < 2.0; q += 0.125) {

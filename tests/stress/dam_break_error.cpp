@@ -1,6 +1,6 @@
 // stress_dam_break_error FOLDER CASE_STEM HL HR X0 L: the L1 error of the depth of the last
 // frame in FOLDER/CASE_STEM.pvd against Stoker's exact solution (hr > 0) or Ritter's (hr = 0),
-// over [0, L] (docs/numerics "Accuracy baselines"; tests/support/error_metrics.hpp). Prints
+// over [0, L] (docs/numerics.md "Accuracy baselines"; tests/support/error_metrics.hpp). Prints
 // "t L1 mean_error". Used by scripts/stability_sweep.sh; not a test.
 #include <cstdio>
 #include <cstdlib>

@@ -10,7 +10,7 @@
 // 25 % of dx, no wind, and a pseudo-random initial velocity of 1e-4 m/s per component. Over
 // 25 h (the lake at rest's span) the test asserts:
 // - with the shipped regularisation, the speed stays below 1e-3 m/s at every output time (the
-//   lake-at-rest bound of numerics.md) and ends below its initial 1.4e-4 m/s;
+//   lake-at-rest bound of docs/numerics.md) and ends below its initial 1.4e-4 m/s;
 // - with it switched off (beta = 0), the same start grows past 1e-2 m/s: the instability the
 //   term is there for, so that this test would notice the term stopping to work.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 #pragma once
-/// \brief 1D error metrics of docs/numerics ("Accuracy baselines"): the L1 error of a particle
+/// \brief 1D error metrics of docs/numerics.md ("Accuracy baselines"): the L1 error of a particle
 /// profile against an exact solution, the mean error L1 / L, the same for finite-volume cell
 /// averages, and the threshold-crossing finder used for shock and front positions.
 ///
@@ -39,7 +39,7 @@ using Profile = std::function<double(double)>;
 double l1_error(const PiecewiseLinear& approximate, const Profile& exact, double begin, double end,
                 std::span<const double> exact_kinks = {});
 
-/// \brief l1_error / (end - begin): the "mean depth error" of the PySPH table in docs/numerics.
+/// \brief l1_error / (end - begin): the "mean depth error" of the PySPH table in docs/numerics.md.
 double mean_error(const PiecewiseLinear& approximate, const Profile& exact, double begin,
                   double end, std::span<const double> exact_kinks = {});
 

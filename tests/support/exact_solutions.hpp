@@ -4,9 +4,10 @@
 /// Stoker's wet dam break, Ritter's dry dam break, and Thacker's moving-shoreline solutions (the
 /// planar surface in a 2D paraboloid and the planar surface in a 1D parabola).
 ///
-/// Notation of docs/numerics: depth b (here `depth`), bed elevation z (positive up), free surface
-/// eta = b + z, depth-averaged velocity, gravity g. The formulas are written out next to each
-/// member; the dam-break check values of numerics.md are tested in exact_solutions_test.cpp.
+/// Notation of docs/numerics.md: depth b (here `depth`), bed elevation z (positive up), free
+/// surface eta = b + z, depth-averaged velocity, gravity g. The formulas are written out next to
+/// each member; the dam-break check values of docs/numerics.md ("Exact solutions") are tested in
+/// exact_solutions_test.cpp.
 /// Constructors throw std::invalid_argument on parameters outside their domain (hl <= hr, ...):
 /// those are programming errors in a test, not user input.
 #include <array>

@@ -1,4 +1,4 @@
-// Stoker and Ritter: the check values of docs/numerics, and properties derived independently of
+// Stoker and Ritter: the check values of docs/numerics.md, and properties derived independently of
 // the implementation (jump conditions, Riemann invariants, conservation of mass and momentum).
 #include "support/exact_solutions.hpp"
 

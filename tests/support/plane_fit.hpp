@@ -1,6 +1,6 @@
 #pragma once
 /// \brief Least-squares plane through scattered samples (x, y, value): the surface slope of a
-/// lake (docs/numerics: the flat lake's steady surface is a plane of slope k_v |w| w / (g b0)).
+/// lake (docs/numerics.md: the flat lake's steady surface is a plane of slope k_v |w| w / (g b0)).
 #include <array>
 #include <span>
 

@@ -2,10 +2,10 @@
 // of product.md: hl = 1 m, x0 = 5 m, L = 10 m, t = 0.5 s) with 100, 200 and 400 particles in the
 // initial column, against Ritter's exact solution (tests/support/exact_solutions.hpp).
 //
-// L1 of depth (numerics.md "Accuracy baselines") over [0, L]: the piecewise-linear interpolant of
-// the particle depths up to the last particle, and a dry bed (depth 0) beyond it: past the last
-// water column there is no water, and extending its depth over the dry bed (as for a wet end)
-// would charge a front particle's depth over metres of dry channel.
+// L1 of depth (docs/numerics.md "Accuracy baselines") over [0, L]: the piecewise-linear
+// interpolant of the particle depths up to the last particle, and a dry bed (depth 0) beyond it:
+// past the last water column there is no water, and extending its depth over the dry bed (as for
+// a wet end) would charge a front particle's depth over metres of dry channel.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -70,7 +70,7 @@ TEST(SweDamBreakDry, RelativeL1UnderTwoPercentAt400ParticlesAndFallingWithResolu
   EXPECT_LT(previous, 0.02);
 }
 
-// numerics.md trap 4: the thin tip lags the exact front. Reported above; asserted here only in
+// docs/numerics.md trap 4: the thin tip lags the exact front. Reported above; asserted here only in
 // the sense that the front particle is behind the exact front and gets closer with resolution.
 TEST(SweDamBreakDry, FrontParticleLagsRitterFrontLessWithResolution) {
   double previous_lag = 1e300;

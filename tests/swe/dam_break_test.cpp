@@ -1,7 +1,7 @@
 // Acceptance of xml_cases/dam_break_1d.xml (issue 5): the 1 m | 0.5 m wet dam break at t = 0.1 s
 // on [0, 2] m with N = 100, 200, 400, 800 particles, against the exact Stoker solution
 // (tests/support/exact_solutions.hpp) and the first-order HLL finite-volume solver of
-// bench/reference (the baseline column of numerics.md, recomputed here at each N).
+// bench/reference (the baseline column of docs/numerics.md, recomputed here at each N).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -57,7 +57,7 @@ double sph_l1(const Profile& profile) {
       interpolant, [&](double x) { return stoker.depth(x, profile.time); }, 0.0, kLength, kinks);
 }
 
-/// L1 of the first-order HLL finite volumes on N cells (numerics.md "Accuracy baselines").
+/// L1 of the first-order HLL finite volumes on N cells (docs/numerics.md "Accuracy baselines").
 double finite_volume_l1(int cells) {
   reference::Fv1dSetup setup;
   setup.cells = cells;
@@ -134,8 +134,8 @@ TEST(SweDamBreak, ShockWithinTwoSpacingsOfStoker) {
   }
 }
 
-// numerics.md "Dissipation": the MUSCL reconstruction must really be less diffusive than the plain
-// pair jump, on the same error table.
+// docs/numerics.md "Dissipation": the MUSCL reconstruction must really be less diffusive than the
+// plain pair jump, on the same error table.
 TEST(SweDamBreak, MusclDissipationHasSmallerL1ThanPlainJumps) {
   for (int particles : kResolutions) {
     const double muscl = sph_l1(run_dam_break(particles, 1));

@@ -114,7 +114,8 @@ TEST(SweLakeGyres, EllipseTurnsTwoCounterRotatingGyresLikeTheGridReference) {
   expect_within(c.sph.max_speed, c.grid.max_speed, 0.2, "max speed");
   expect_within(c.sph.psi_max, c.grid.psi_max, 0.2, "psi max");
   expect_within(c.sph.psi_min, c.grid.psi_min, 0.2, "psi min");
-  // Reported, not asserted (numerics.md: do not tune to the seed's figure).
+  // Reported, not asserted (docs/numerics.md "What the lakes must show": do not tune to the
+  // seed's figure).
   std::printf("lake_ellipse setup (max - min eta): SPH %.4f m; linear theory 0.043-0.046 m along "
               "the NW-SE chord, 0.054 m for a planar surface over the lake; seed 0.20-0.25 m\n",
               c.sph.eta_range);

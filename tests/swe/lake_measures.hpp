@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// \brief The figures a lake run is judged by (numerics.md "What the lakes must show"), measured
-/// on the particles of a frame: maximum speed, the least-squares plane of the surface, the
+/// \brief The figures a lake run is judged by (docs/numerics.md "What the lakes must show"),
+/// measured on the particles of a frame: maximum speed, the least-squares plane of the surface, the
 /// surface setup, and the stream function of the depth-integrated flow q = b v on a regular grid
 /// interpolated from the particles (tests/support/stream_function.hpp), with its gyres.
 #include <functional>

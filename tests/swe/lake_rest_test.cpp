@@ -1,10 +1,10 @@
 // Acceptance of xml_cases/lake_at_rest.xml and xml_cases/lake_square_flat.xml (issue 5), 25 h:
 // - the lake at rest (elliptic bed, no wind): max speed below 1e-3 m/s and max |eta| below 1 mm
-//   at every output time (numerics.md trap 1);
+//   at every output time (docs/numerics.md trap 1);
 // - the flat square lake: max speed below 1e-3 m/s at 25 h, and the plane fitted to the surface
 //   of the particles at least 2 dx from the walls has the slope k_v |w| w / (g b0) within 3 % in
-//   size and 2 degrees in direction (numerics.md "What the lakes must show"), at the default wind
-//   and depth, at depth = 1 m and at two other winds.
+//   size and 2 degrees in direction (docs/numerics.md "What the lakes must show"), at the default
+//   wind and depth, at depth = 1 m and at two other winds.
 // Built twice: with SWE_LAKE_COARSE (label swe, run by default: both lakes at coarser spacings
 // than their defaults, so that the suite stays fast) and without it (label long: every test at
 // the cases' defaults).
@@ -60,7 +60,7 @@ TEST(SWE_LAKE_AT_REST_SUITE, SpeedAndSurfaceStayAtRestAtEveryOutputTimeOver25Hou
 }
 
 
-/// k_v of numerics.md (Dean & Dalrymple), computed independently of the case's parameter.
+/// k_v of docs/numerics.md (Dean & Dalrymple), computed independently of the case's parameter.
 double wind_coefficient(double speed) {
   if (speed < 5.6) return 1.2e-6;
   const double excess = 1 - 5.6 / speed;

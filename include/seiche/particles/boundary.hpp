@@ -3,8 +3,8 @@
 /// \brief Ghost particles: the mirror images that stand in for what lies beyond a solid wall, or
 /// the translated copies across a periodic axis. A ghost copies every scalar field of its source
 /// particle and reflects every vector field (a mirror image is mirror-symmetric in every field,
-/// which gives free slip for velocity and carries the source's free surface, numerics.md trap 3).
-/// Periodic ghosts copy vectors unchanged.
+/// which gives free slip for velocity and carries the source's free surface, docs/numerics.md
+/// trap 3). Periodic ghosts copy vectors unchanged.
 ///
 ///   check_boundaries(model.boundaries, dimension, sink);   // at case validation
 ///   GhostBoundary ghosts(model.boundaries, dimension, lower, upper);
