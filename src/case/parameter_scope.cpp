@@ -148,9 +148,16 @@ std::string ParameterScope::why_name_is_invalid(const std::string& name) {
   static const char* const operators[] = {
       "sum",     "grad",     "div",      "laplace",  "grad_corrected", "div_corrected", "W",
       "gradW",   "vec",      "dot",      "norm",     "min_all",        "max_all",       "sum_all",
-      "mean_all", "r_ij"};
+      "mean_all", "r_ij", "previous"};
   for (const char* reserved : operators)
     if (name == reserved) return "'" + name + "' is an operator of the expression language";
+  // The wall-image terms of pair terms, and the field names whose _j they would shadow.
+  static const char* const wall_image_terms[] = {"image_j", "image_offset_j", "own_image_ij",
+                                                 "image", "image_offset"};
+  for (const char* reserved : wall_image_terms)
+    if (name == reserved)
+      return "'" + name + "' is reserved for the wall-image terms image_j, image_offset_j and "
+             "own_image_ij";
   mu::Parser parser;
   if (parser.GetFunDef().count(name) > 0 || parser.GetConst().count(name) > 0)
     return "'" + name + "' is a built-in function or constant of the expression language";

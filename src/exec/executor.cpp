@@ -25,6 +25,20 @@ FieldId field_for(const plan::PlanField& field, int index, ParticleStore& store)
   return existing;
 }
 
+/// The store fields of the plan's Role::WallImage fields, for the ghost code to fill.
+GhostBoundary::ImageFields image_fields(const plan::Plan& plan, const std::vector<int>& store_field) {
+  GhostBoundary::ImageFields fields;
+  for (std::size_t k = 0; k < plan.fields.size(); ++k) {
+    if (plan.fields[k].role != plan::PlanField::Role::WallImage) continue;
+    const std::string& name = plan.fields[k].name;
+    if (name == plan::kImageReflectedField) fields.reflected = store_field[k];
+    else if (name == plan::kImageOffsetField) fields.offset = store_field[k];
+    else if (name == plan::kImageSourceIdField) fields.source_id = store_field[k];
+    else throw std::logic_error("unknown wall-image field '" + name + "'");
+  }
+  return fields;
+}
+
 }  // namespace
 
 Executor::Executor(const plan::Plan& plan, ParticleStore& store, GhostBoundary* ghosts,
@@ -40,6 +54,7 @@ Executor::Executor(const plan::Plan& plan, ParticleStore& store, GhostBoundary* 
     throw std::logic_error("plan and particle store differ in dimension");
   for (std::size_t k = 0; k < plan.fields.size(); ++k)
     store_field_.push_back(field_for(plan.fields[k], static_cast<int>(k), store));
+  if (ghosts_ != nullptr) ghosts_->set_image_fields(image_fields(plan, store_field_));
   search_.set_domain(domain_lower, domain_upper);
   search_.set_threads(threads_);
   // Debugging and measuring knobs (executor.hpp).

@@ -9,6 +9,8 @@ add_library(seiche_expr
   fold.cpp
   fragment.cpp
   lowering.cpp
+  wall_images.cpp
+  previous_values.cpp
   schedule.cpp
   compiler.cpp
   plan.cpp

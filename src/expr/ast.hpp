@@ -36,6 +36,8 @@ enum class Resolution {
   Neighbour,    ///< grad, div, laplace, ...: `neighbour_operator`
   Reduction,    ///< min_all, max_all, sum_all, mean_all: `reduction`
   KernelValue, KernelGradient,  ///< W(radius), gradW(radius)
+  ImageFlag, ImageOffset, OwnImage,  ///< image_j, image_offset_j, own_image_ij (wall_images.hpp)
+  Previous,     ///< previous(f) in an iterated group: `field` is f (previous_values.hpp)
 };
 
 struct NeighbourOperator;

@@ -9,6 +9,7 @@
 
 #include "lowering.hpp"
 #include "parser.hpp"
+#include "previous_values.hpp"
 #include "schedule.hpp"
 #include "sema.hpp"
 
@@ -50,18 +51,22 @@ class ModelCompiler {
         initial_values[s].list.emplace_back(&e, check_equation(e));
     for (std::size_t g = 0; g < model_.initial_groups.size(); ++g) {
       set_of(model_.initial_groups[g]);
+      symbols_.in_iterated_group = model_.initial_groups[g].until.has_value();
       for (const Equation& e : model_.initial_groups[g].equations) initial_groups[g].list.emplace_back(&e, check_equation(e));
     }
     for (std::size_t g = 0; g < model_.groups.size(); ++g) {
       set_of(model_.groups[g]);
+      symbols_.in_iterated_group = model_.groups[g].until.has_value();
       for (const Equation& e : model_.groups[g].equations) groups[g].list.emplace_back(&e, check_equation(e));
     }
+    symbols_.in_iterated_group = true;  // every <until> belongs to an iterated group
     std::vector<Parsed> untils(model_.groups.size());
     for (std::size_t g = 0; g < model_.groups.size(); ++g)
       if (model_.groups[g].until) untils[g] = check(*model_.groups[g].until, Context::Uniform, true);
     std::vector<Parsed> initial_untils(model_.initial_groups.size());
     for (std::size_t g = 0; g < model_.initial_groups.size(); ++g)
       if (model_.initial_groups[g].until) initial_untils[g] = check(*model_.initial_groups[g].until, Context::Uniform, true);
+    symbols_.in_iterated_group = false;
     Parsed time_step;
     if (!model_.integrator.time_step.text.empty()) time_step = check(model_.integrator.time_step, Context::Uniform, true);
     std::vector<Parsed> columns;
@@ -87,6 +92,7 @@ class ModelCompiler {
       const EquationGroup& source = model_.initial_groups[g];
       plan::GroupPlan group = start_group(source);
       std::vector<Fragment> fragments;
+      bind_previous(initial_groups[g].list, initial_untils[g], group, fragments);
       for (auto& [equation, parsed] : initial_groups[g].list) lower_equation(*equation, parsed, group.set, fragments, &group);
       for (Fragment& f : fragments) f.always_live = true;
       group.body = schedule_all(fragments);
@@ -98,6 +104,7 @@ class ModelCompiler {
     std::vector<std::vector<Fragment>> group_fragments(model_.groups.size());
     for (std::size_t g = 0; g < model_.groups.size(); ++g) {
       plan::GroupPlan group = start_group(model_.groups[g]);
+      bind_previous(groups[g].list, untils[g], group, group_fragments[g]);
       for (auto& [equation, parsed] : groups[g].list) lower_equation(*equation, parsed, group.set, group_fragments[g], &group);
       plan_.groups.push_back(std::move(group));
     }
@@ -186,7 +193,8 @@ class ModelCompiler {
     const bool all_output = model_.output.fields.empty();
     for (const FieldDecl& field : model_.fields) {
       if (field.name == "x") continue;
-      if (field.name == "id" || field.name == "t" || field.name == "dt" || field.name == "r_ij") {
+      if (field.name == "id" || field.name == "t" || field.name == "dt" || field.name == "r_ij" ||
+          field.name == "own_image_ij" || field.name == "image" || field.name == "image_offset") {
         diagnostics_.error(field.where, "'" + field.name + "' is a built-in name and cannot be declared as a field");
         continue;
       }
@@ -304,6 +312,16 @@ class ModelCompiler {
     lowering_.assign(*parsed.root, set, target, label, out);
   }
 
+  /// previous(f) in a group's equations and <until>: bound to copies, which `out` receives first.
+  void bind_previous(std::vector<std::pair<const Equation*, Parsed>>& equations, Parsed& until,
+                     const plan::GroupPlan& group, std::vector<Fragment>& out) {
+    PreviousValues previous(lowering_, plan_);
+    for (auto& [equation, parsed] : equations)
+      if (parsed.root) previous.bind(*parsed.root);
+    if (until.root) previous.bind(*until.root);
+    previous.copy_fragments(group.set, group.name, out);
+  }
+
   plan::Program schedule_all(std::vector<Fragment>& fragments) {
     std::vector<const Fragment*> pointers;
     for (Fragment& f : fragments) {
@@ -358,7 +376,9 @@ class ModelCompiler {
     std::vector<int> renumbered(plan_.fields.size(), -1);
     std::vector<PlanField> kept;
     for (std::size_t k = 0; k < plan_.fields.size(); ++k) {
-      if (plan_.fields[k].role == PlanField::Role::Temporary && !used[k]) continue;
+      const bool hidden = plan_.fields[k].role == PlanField::Role::Temporary ||
+                          plan_.fields[k].role == PlanField::Role::WallImage;
+      if (hidden && !used[k]) continue;
       renumbered[k] = static_cast<int>(kept.size());
       kept.push_back(plan_.fields[k]);
     }

@@ -70,6 +70,9 @@ std::vector<Register> Lowering::lower(const Node& node, CodeBuilder& code, Mode 
         case Resolution::TimeStep: return {code.load_scalar(plan::kTimeStepSlot)};
         case Resolution::Id: return {code.load_id()};
         case Resolution::PairVector: return pair_vector(code);
+        case Resolution::ImageFlag:
+        case Resolution::ImageOffset:
+        case Resolution::OwnImage: return wall_image(node, code);
         case Resolution::Field:
         case Resolution::FieldAtJ: {
           std::vector<Register> loads;

@@ -56,6 +56,10 @@ class Lowering {
   std::vector<Register> pair_vector(CodeBuilder& code);
   Register distance(CodeBuilder& code);
   std::vector<Target> components_of(int field) const;
+  /// image_j, image_offset_j, own_image_ij in a pair term (wall_images.cpp).
+  std::vector<Register> wall_image(const Node& node, CodeBuilder& code);
+  /// The Role::WallImage field `name`, added to the plan on first use.
+  int image_field(const char* name, FieldType type);
 
   const Symbols& symbols_;
   plan::Plan& plan_;

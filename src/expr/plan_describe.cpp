@@ -35,6 +35,7 @@ const char* role_name(PlanField::Role role) {
     case PlanField::Role::Declared: return "declared";
     case PlanField::Role::Rate: return "rate";
     case PlanField::Role::Temporary: return "temporary";
+    case PlanField::Role::WallImage: return "wall image";
   }
   return "?";
 }

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "operators.hpp"
+#include "wall_images.hpp"
 
 namespace seiche::expr {
 
@@ -79,6 +80,8 @@ class Checker {
       }
     }
     if (context == Context::PairTerm) names.push_back("r_ij");
+    if (context == Context::PairTerm)
+      for (const std::string& image : wall_image_names()) names.push_back(image);
     return names;
   }
 
@@ -114,6 +117,14 @@ class Checker {
       node.resolution = Resolution::Field;
       node.field = field;
       return symbols_.fields[field].type;
+    }
+    if (const WallImageName* image = find_wall_image_name(name)) {
+      if (context != Context::PairTerm)
+        return error(node.offset, "'" + name + "' tells what the neighbour j of a pair is as a wall "
+                                  "image, which is only meaningful inside a pair term sum(...)");
+      node.resolution = image->resolution;
+      node.dependence = image->dependence;
+      return image->type;
     }
     // Neighbour subscripts: f_i, f_j, r_ij.
     const bool pair_vector = name == "r_ij";
@@ -271,6 +282,7 @@ class Checker {
       node.dependence = kConstant;
       return argument_ok ? ValueType::Scalar : ValueType::Invalid;
     }
+    if (name == "previous") return check_previous(node, context);
     if (name == "vec") {
       node.resolution = Resolution::MakeVector;
       const bool ok = no_keywords(node) & arity(node, symbols_.dimension);
@@ -317,7 +329,7 @@ class Checker {
                                                    " argument, got " + type_name(type));
       return neighbour->result;
     }
-    std::vector<std::string> names{"vec", "dot", "norm", "sum", "W", "gradW"};
+    std::vector<std::string> names{"vec", "dot", "norm", "sum", "W", "gradW", "previous"};
     for (const auto& f : kPointwiseFunctions) names.push_back(f.name);
     for (const auto& r : kReductions) names.push_back(r.name);
     for (const NeighbourOperator* op : neighbour_operators()) names.push_back(op->name);
@@ -325,6 +337,40 @@ class Checker {
     const std::string suggestion = closest_match(name, names);
     if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
     return error(node.offset, message);
+  }
+
+  /// previous(f): the value of field f when the current iteration of the group began.
+  ValueType check_previous(Node& node, Context context) {
+    if (!symbols_.in_iterated_group)
+      return error(node.offset, "'previous' is the value a field had when the current iteration of "
+                                "its group began: it is only available in the equations and the "
+                                "<until> of an iterated group");
+    if (context == Context::PairTerm)
+      return error(node.offset, "'previous' cannot be used inside a pair term; compute it into a "
+                                "field first");
+    if (context == Context::Uniform)
+      return error(node.offset, "'previous(...)' is a per-particle value; here it can only appear "
+                                "inside a global reduction such as max_all(abs(R - previous(R)))");
+    if (!(no_keywords(node) & arity(node, 1))) return ValueType::Invalid;
+    const Node& argument = *node.children[0];
+    const int field = argument.kind == Node::Kind::Name ? symbols_.find_field(argument.text) : -1;
+    if (field < 0) {
+      std::string message = "'previous' takes the name of a field";
+      if (argument.kind == Node::Kind::Name && symbols_.parameters.count(argument.text)) {
+        message = "'" + argument.text + "' is a parameter, not a field; " + message;
+      } else if (argument.kind == Node::Kind::Name) {
+        std::vector<std::string> names;
+        for (const auto& f : symbols_.fields) names.push_back(f.name);
+        message = "'" + argument.text + "' is not a field; " + message;
+        const std::string suggestion = closest_match(argument.text, names);
+        if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
+      }
+      return error(argument.kind == Node::Kind::Name ? argument.offset : node.offset, message);
+    }
+    node.resolution = Resolution::Previous;
+    node.field = field;
+    node.dependence = kOnI;
+    return symbols_.fields[field].type;
   }
 
   ValueType check_node(Node& node, Context context) {

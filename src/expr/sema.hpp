@@ -36,6 +36,9 @@ struct Symbols {
   std::string radius_field = "R";
   std::string volume_field = "V";
   std::string pair_radius = "i";
+  /// Set while the equations and the <until> of an iterated group are checked: previous(f) is
+  /// allowed there (previous_values.hpp).
+  bool in_iterated_group = false;
 
   int find_field(const std::string& name) const;
 };

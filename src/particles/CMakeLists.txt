@@ -12,6 +12,7 @@ add_library(seiche_particles
   neighbour_search.cpp
   ellipse_geometry.cpp
   boundary.cpp
+  image_fields.cpp
 )
 target_include_directories(seiche_particles PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(seiche_particles PUBLIC seiche_core OpenMP::OpenMP_CXX)

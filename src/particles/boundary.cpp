@@ -9,6 +9,7 @@
 #include <string>
 
 #include "ellipse_geometry.hpp"
+#include "image_map.hpp"
 
 namespace seiche {
 namespace {
@@ -110,6 +111,8 @@ GhostBoundary::Image GhostBoundary::compose(const Image& from, const double line
   // The composition (linear, offset) o from: x -> linear (L x + o) + offset.
   Image image;
   image.source = from.source;
+  image.reflected = from.reflected;
+  std::copy(from.shift, from.shift + 3, image.shift);
   multiply(linear, from.linear, image.linear);
   for (int r = 0; r < 3; ++r)
     image.offset[r] = linear[r][0] * from.offset[0] + linear[r][1] * from.offset[1] +
@@ -117,19 +120,12 @@ GhostBoundary::Image GhostBoundary::compose(const Image& from, const double line
   return image;
 }
 
-namespace {
-
-/// Image position, component `axis`: offset + sum_k linear[axis][k] x_k (this order, so that a
-/// reflection gives exactly 2c - x and a translation exactly x + P).
-double mapped_coordinate(const double linear[3][3], const double offset[3], int axis,
-                         const double* source, int dimension) {
-  double value = offset[axis];
-  for (int k = 0; k < dimension; ++k)
-    if (linear[axis][k] != 0.0) value += linear[axis][k] * source[k];
-  return value;
+GhostBoundary::Image GhostBoundary::reflected_image(Image image, const Image& before) {
+  // Before its first reflection a chain is periodic translations alone: linear = I, offset = T.
+  if (!before.reflected) std::copy(before.offset, before.offset + 3, image.shift);
+  image.reflected = true;
+  return image;
 }
-
-}  // namespace
 
 namespace {
 
@@ -259,7 +255,8 @@ bool GhostBoundary::walk(const ParticleStore& store, double largest_radius, doub
           reflect[axis][axis] = -1.0;
           double offset[3] = {0, 0, 0};
           offset[axis] = 2.0 * plane.position;
-          return compose(point_image(p), reflect, offset);
+          const Image before = point_image(p);
+          return reflected_image(compose(before, reflect, offset), before);
         };
         if (!decide(p, operation + static_cast<int>(k), ghost, candidate, reflection))
           return false;
@@ -298,7 +295,8 @@ bool GhostBoundary::walk(const ParticleStore& store, double largest_radius, doub
           for (int c = 0; c < 2; ++c) reflect[r][c] -= 2.0 * n[r] * n[c];
           offset[r] = 2.0 * p_dot_n * n[r];
         }
-        return compose(point_image(k), reflect, offset);
+        const Image before = point_image(k);
+        return reflected_image(compose(before, reflect, offset), before);
       };
       if (listed) candidates_[cursor].image = reflection();  // the mirror where the source is now
       if (!decide(k, operation, ghost, candidate, reflection)) return false;
@@ -353,6 +351,10 @@ void GhostBoundary::refresh(ParticleStore& store, const std::vector<FieldId>& fi
   const auto ghosts = static_cast<std::ptrdiff_t>(std::min(images_.size(), store.ghost_count()));
   const int d = dimension_;
   for (FieldId field : fields) {
+    if (is_image_field(field)) {
+      refresh_image_field(store, field);
+      continue;
+    }
     if (store.field_type(field) == FieldType::Scalar) {
       double* value = store.component(field, 0);
       for (std::ptrdiff_t g = 0; g < ghosts; ++g) value[real + g] = value[images_[g].source];

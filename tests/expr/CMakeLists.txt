@@ -13,3 +13,8 @@ seiche_add_test(test_expr_oracle
 seiche_add_test(test_expr_operators
   SOURCES sum_test.cpp grad_test.cpp div_test.cpp laplace_test.cpp reduction_test.cpp
   LIBS seiche_expr seiche_exec)
+
+seiche_add_test(test_expr_image_previous
+  SOURCES image_previous_errors_test.cpp
+  LIBS seiche_expr seiche_case)
+target_include_directories(test_expr_image_previous PRIVATE ${PROJECT_SOURCE_DIR}/src/expr)

@@ -4,3 +4,7 @@ seiche_add_test(time_run_test SOURCES run_control_test.cpp restart_test.cpp part
   LIBS seiche_time seiche_case)
 seiche_add_test(time_heat_2d_test SOURCES heat_2d_test.cpp LIBS seiche_time seiche_case)
 seiche_add_test(time_limit_check_test SOURCES limit_check_test.cpp LIBS seiche_time)
+seiche_add_test(time_wall_image_terms_test SOURCES wall_image_terms_test.cpp LIBS seiche_time seiche_case)
+seiche_add_test(time_previous_value_test SOURCES previous_value_test.cpp LIBS seiche_time seiche_case)
+seiche_add_test(time_lake_rewrite_bitwise_test SOURCES lake_rewrite_bitwise_test.cpp
+  LIBS seiche_time seiche_case)

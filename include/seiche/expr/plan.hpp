@@ -100,10 +100,17 @@ struct Program {
   bool empty() const { return stages.empty(); }
 };
 
+/// The Role::WallImage fields, by name: what the ghost code records about each ghost's image
+/// (GhostBoundary::ImageFields; 0 at real particles), read at j by the pair terms image_j,
+/// image_offset_j and own_image_ij. The names are no identifiers, so no case field has them.
+inline constexpr const char* kImageReflectedField = "image:reflected";
+inline constexpr const char* kImageOffsetField = "image:offset";
+inline constexpr const char* kImageSourceIdField = "image:source_id";
+
 struct PlanField {
   std::string name;
   FieldType type = FieldType::Scalar;
-  enum class Role { Position, Declared, Rate, Temporary } role = Role::Declared;
+  enum class Role { Position, Declared, Rate, Temporary, WallImage } role = Role::Declared;
   bool written_to_output = false;
   int rate_of = -1;  ///< Role::Rate: the field it is d/dt of
 };

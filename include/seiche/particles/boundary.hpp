@@ -85,12 +85,33 @@ class GhostBoundary {
   /// The real particle ghost k copies (ghost k is store index real_count() + k).
   std::uint32_t source(std::size_t ghost) const { return images_[ghost].source; }
 
+  /// Store fields that describe each ghost's image rather than copy its source (-1: not kept),
+  /// read by the pair terms image_j, image_offset_j and own_image_ij (docs/expressions.md):
+  ///  - `reflected` (scalar): 1 for a ghost made by at least one wall or mirror reflection, 0 for
+  ///    a pure periodic copy;
+  ///  - `offset` (vector): for a reflected ghost x_ghost - (x_source + T), T the periodic
+  ///    translations of its chain (which come before any reflection), computed as exactly
+  ///    x_ghost - x_source when T = 0; 0 for a pure periodic copy;
+  ///  - `source_id` (scalar): the source's id for a reflected ghost, 0 for a pure periodic copy.
+  /// Real particles keep 0 in them (the store's zero fill: nothing else writes these fields).
+  /// `refresh`, `rebuild` and `follow` compute them for the ghosts instead of copying.
+  struct ImageFields {
+    FieldId reflected = -1;
+    FieldId offset = -1;
+    FieldId source_id = -1;
+  };
+  void set_image_fields(const ImageFields& fields) { image_fields_ = fields; }
+
  private:
-  /// position = linear * x_source + offset; vectors map by `linear` alone.
+  /// position = linear * x_source + offset; vectors map by `linear` alone. `reflected`: a wall
+  /// or mirror reflection is part of the map; `shift`: the periodic translation T applied before
+  /// the first reflection (the image rules make every periodic copy before any reflection).
   struct Image {
     std::uint32_t source;
     double linear[3][3];
     double offset[3];
+    bool reflected = false;
+    double shift[3] = {0, 0, 0};
   };
   /// The plane x_axis = position; `inward` is +1 when the interior is x_axis > position.
   struct Plane {
@@ -123,6 +144,12 @@ class GhostBoundary {
   /// Ghosts from the marked candidates: images_, the store's ghost range, ids, every field;
   /// and the candidates' current positions.
   void place_ghosts(ParticleStore& store);
+  /// The image after a reflection of `before` (its map `image` already composed): marks it
+  /// reflected and keeps the periodic translation of the unreflected chain.
+  static Image reflected_image(Image image, const Image& before);
+  bool is_image_field(FieldId field) const;
+  /// Writes one of image_fields_ for every ghost (image_fields.cpp).
+  void refresh_image_field(ParticleStore& store, FieldId field) const;
 
   int dimension_;
   double lower_[3] = {0, 0, 0}, upper_[3] = {0, 0, 0};
@@ -136,6 +163,7 @@ class GhostBoundary {
   std::vector<std::uint32_t> candidate_sources_;
   std::vector<double> candidate_coordinates_[3];
   std::size_t built_real_ = 0;
+  ImageFields image_fields_;
 };
 
 }  // namespace seiche
