@@ -61,6 +61,25 @@ inline std::unique_ptr<time::Simulation> make_simulation(const CaseSpec& spec,
   return simulation;
 }
 
+/// The output folder of make_simulation_from_text(name, ...).
+inline std::string scratch_output_folder(const std::string& name) {
+  return (std::filesystem::path(SEICHE_BINARY_DIR) / "test_scratch" / name / "out").string();
+}
+
+/// Writes `text` as <scratch>/<name>/<name>.xml (the folder emptied first) and makes its
+/// simulation, writing into scratch_output_folder(name).
+inline std::unique_ptr<time::Simulation> make_simulation_from_text(
+    const std::string& name, const std::string& text,
+    const std::vector<std::pair<std::string, std::string>>& sets = {}) {
+  const std::string folder = scratch_folder(name);
+  std::filesystem::create_directories(folder);
+  const std::string path = folder + "/" + name + ".xml";
+  std::ofstream(path) << text;
+  time::RunOptions options;
+  options.output_directory = scratch_output_folder(name);
+  return make_simulation({path, {}, sets}, options);
+}
+
 inline std::string source_path(const std::string& relative) {
   return std::string(SEICHE_SOURCE_DIR) + "/" + relative;
 }

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
-#include <fstream>
 #include <regex>
 #include <string>
 
@@ -46,18 +45,13 @@ struct Finished {
 };
 
 Finished run(const std::string& name, const std::string& text, const std::string& t_end) {
-  const std::string folder = scratch_folder("lake_rewrite_" + name);
-  std::filesystem::create_directories(folder);
-  const std::string path = folder + "/" + name + ".xml";
-  std::ofstream(path) << text;
-  time::RunOptions options;
-  options.output_directory = folder + "/out";
+  const std::string folder = "lake_rewrite_" + name;
   Finished finished;
-  finished.simulation = make_simulation({path, {}, {{"t_end", t_end}, {"frames", "2"}}}, options);
+  finished.simulation = make_simulation_from_text(folder, text, {{"t_end", t_end}, {"frames", "2"}});
   if (!finished.simulation) return finished;
   const time::RunResult result = finished.simulation->run();
   EXPECT_EQ(result.status, time::RunStatus::Finished) << result.message;
-  finished.diagnostics = read_text_file(options.output_directory + "/diagnostics.csv");
+  finished.diagnostics = read_text_file(scratch_output_folder(folder) + "/diagnostics.csv");
   return finished;
 }
 

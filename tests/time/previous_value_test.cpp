@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <string>
 
 #include "case_runner.hpp"
@@ -75,14 +74,8 @@ std::string newton_case(bool use_previous) {
 }
 
 std::unique_ptr<time::Simulation> run_newton(bool use_previous) {
-  const std::string name = use_previous ? "previous" : "copy";
-  const std::string folder = scratch_folder("previous_value_" + name);
-  std::filesystem::create_directories(folder);
-  const std::string path = folder + "/newton.xml";
-  std::ofstream(path) << newton_case(use_previous);
-  time::RunOptions options;
-  options.output_directory = folder + "/out";
-  auto simulation = make_simulation({path, {}, {}}, options);
+  auto simulation = make_simulation_from_text(use_previous ? "previous_value_previous" : "previous_value_copy",
+                                              newton_case(use_previous));
   if (simulation) EXPECT_EQ(simulation->run().status, time::RunStatus::Finished);
   return simulation;
 }

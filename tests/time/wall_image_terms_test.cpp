@@ -7,8 +7,6 @@
 
 #include <array>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -96,14 +94,8 @@ struct InitialisedCase {
 };
 
 InitialisedCase run_initialisation(const std::string& name, const std::string& text) {
-  const std::string folder = scratch_folder("wall_image_terms_" + name);
-  std::filesystem::create_directories(folder);
-  const std::string path = folder + "/" + name + ".xml";
-  std::ofstream(path) << text;
-  time::RunOptions options;
-  options.output_directory = folder + "/out";
   InitialisedCase run;
-  run.simulation = make_simulation({path, {}, {}}, options);
+  run.simulation = make_simulation_from_text("wall_image_terms_" + name, text);
   if (!run.simulation) return run;
   const ParticleStore& store = run.simulation->store();
   const auto field = [&](const char* field_name, int c = 0) {
