@@ -10,6 +10,8 @@ add_library(seiche_expr
   fragment.cpp
   lowering.cpp
   named_expressions.cpp
+  wall_images.cpp
+  previous_values.cpp
   schedule.cpp
   compiler.cpp
   plan.cpp
