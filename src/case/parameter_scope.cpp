@@ -144,11 +144,13 @@ std::string ParameterScope::why_name_is_invalid(const std::string& name) {
   static const char* const built_in[] = {"x", "id", "t", "dt"};
   for (const char* reserved : built_in)
     if (name == reserved) return "'" + name + "' is a built-in name (x, id, t, dt)";
-  // Names of the expression language's vector and neighbour operators (docs/expressions.md).
+  // Names of the expression language's vector, tensor and neighbour operators
+  // (docs/expressions.md).
   static const char* const operators[] = {
-      "sum",     "grad",     "div",      "laplace",  "grad_corrected", "div_corrected", "W",
-      "gradW",   "vec",      "dot",      "norm",     "min_all",        "max_all",       "sum_all",
-      "mean_all", "r_ij"};
+      "sum",      "grad",  "div",   "laplace",   "grad_corrected", "div_corrected", "W",
+      "gradW",    "vec",   "dot",   "norm",      "min_all",        "max_all",       "sum_all",
+      "mean_all", "r_ij",  "tensor", "outer",    "transpose",      "det",           "adjugate",
+      "inverse",  "trace"};
   for (const char* reserved : operators)
     if (name == reserved) return "'" + name + "' is an operator of the expression language";
   mu::Parser parser;

@@ -4,11 +4,14 @@ add_library(seiche_expr
   ast.cpp
   parser.cpp
   sema.cpp
+  tensor_types.cpp
   operators.cpp
   code_builder.cpp
   fold.cpp
   fragment.cpp
   lowering.cpp
+  lowering_algebra.cpp
+  tensor_ops.cpp
   schedule.cpp
   compiler.cpp
   plan.cpp

@@ -10,6 +10,7 @@ const char* type_name(ValueType type) {
   switch (type) {
     case ValueType::Scalar: return "a scalar";
     case ValueType::Vector: return "a vector";
+    case ValueType::Tensor: return "a tensor";
     case ValueType::Invalid: return "an invalid value";
   }
   return "?";

@@ -11,8 +11,10 @@
 
 namespace seiche::expr {
 
-enum class ValueType { Scalar, Vector, Invalid };
-const char* type_name(ValueType type);  ///< "a scalar", "a vector"
+/// A value of the language: a number, a vector of the case dimension d, or a d x d tensor
+/// (row-major when scalarised: component a d + b is T[a][b]).
+enum class ValueType { Scalar, Vector, Tensor, Invalid };
+const char* type_name(ValueType type);  ///< "a scalar", "a vector", "a tensor"
 
 /// What a subtree of a pair term depends on: nothing (constants), the particle i, the
 /// neighbour j, or the pair itself (r_ij, W, gradW). Combined with bitwise or.
@@ -31,7 +33,9 @@ enum class Resolution {
   Function,     ///< a pointwise muparser function: `opcode` (variadic min, max, avg: chains)
   Average,      ///< avg(...)
   MakeVector,   ///< vec(...)
-  Dot, Norm,
+  MakeTensor,   ///< tensor(row, ...)
+  Dot, Norm,    ///< of vectors and tensors
+  Outer, Transpose, Determinant, Adjugate, Inverse, Trace,
   PairSum,      ///< sum(term)
   Neighbour,    ///< grad, div, laplace, ...: `neighbour_operator`
   Reduction,    ///< min_all, max_all, sum_all, mean_all: `reduction`
@@ -64,7 +68,9 @@ struct Node {
   unsigned dependence = kConstant;
   Resolution resolution = Resolution::None;
   int field = -1;      ///< Field / FieldAtJ: plan field index
-  int component = 0;   ///< Component: 0, 1, 2
+  /// Component: the index of the component (a vector's 0, 1, 2; a tensor's T.ab: a d + b), or of
+  /// the row (T.a, a vector: then `type` is Vector).
+  int component = 0;
   plan::OpCode opcode = plan::OpCode::Constant;  ///< Function; Unary/Binary operators
   const NeighbourOperator* neighbour_operator = nullptr;
   plan::ReductionKind reduction = plan::ReductionKind::Sum;

@@ -23,7 +23,14 @@ std::string where_text(const SourceLocation& where) {
   return (where.file.empty() ? std::string("line ") : where.file + ":") + std::to_string(where.line);
 }
 
-ValueType value_type(FieldType type) { return type == FieldType::Vector ? ValueType::Vector : ValueType::Scalar; }
+ValueType value_type(FieldType type) {
+  switch (type) {
+    case FieldType::Scalar: return ValueType::Scalar;
+    case FieldType::Vector: return ValueType::Vector;
+    case FieldType::Tensor: return ValueType::Tensor;
+  }
+  return ValueType::Invalid;
+}
 
 /// One expression of the model on its way through the phases.
 struct Parsed {
@@ -240,8 +247,8 @@ class ModelCompiler {
     parsed.root = parse_expression(source, diagnostics_);
     if (!parsed.root) return parsed;
     parsed.type = check_expression(*parsed.root, context, symbols_, source, diagnostics_);
-    if (report && context == Context::Uniform && parsed.type == ValueType::Vector) {
-      diagnostics_.error_at(source, 0, "this expression must be a scalar, but it is a vector");
+    if (report && context == Context::Uniform && (parsed.type == ValueType::Vector || parsed.type == ValueType::Tensor)) {
+      diagnostics_.error_at(source, 0, std::string("this expression must be a scalar, but it is ") + type_name(parsed.type));
       parsed.type = ValueType::Invalid;
     }
     if (parsed.type == ValueType::Invalid) parsed.root.reset();
@@ -403,7 +410,7 @@ std::optional<PointwiseExpression> compile_pointwise_expression(const std::strin
   const ValueType type = check_expression(*root, Context::Pointwise, symbols, source, diagnostics);
   if (type == ValueType::Invalid) return std::nullopt;
   if (type != ValueType::Scalar) {
-    diagnostics.error_at(source, 0, "the expression must be a scalar, but it is a vector");
+    diagnostics.error_at(source, 0, std::string("the expression must be a scalar, but it is ") + type_name(type));
     return std::nullopt;
   }
   PointwiseExpression result;

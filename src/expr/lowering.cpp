@@ -23,7 +23,7 @@ int Lowering::add_slot(const std::string& name) {
 
 std::vector<Lowering::Target> Lowering::components_of(int field) const {
   std::vector<Target> targets;
-  const int count = plan_.fields[field].type == FieldType::Vector ? symbols_.dimension : 1;
+  const int count = component_count(plan_.fields[field].type, symbols_.dimension);
   for (int c = 0; c < count; ++c) targets.emplace_back(field, c);
   return targets;
 }
@@ -47,7 +47,10 @@ bool is_trivial(const Node& node) {
   if (node.kind == Node::Kind::Name || node.kind == Node::Kind::Number) return true;
   return node.kind == Node::Kind::Component && node.children[0]->kind == Node::Kind::Name;
 }
-FieldType field_type(ValueType type) { return type == ValueType::Vector ? FieldType::Vector : FieldType::Scalar; }
+FieldType field_type(ValueType type) {
+  if (type == ValueType::Tensor) return FieldType::Tensor;
+  return type == ValueType::Vector ? FieldType::Vector : FieldType::Scalar;
+}
 }  // namespace
 
 std::vector<Register> Lowering::lower(const Node& node, CodeBuilder& code, Mode mode, bool hoist, int set,
@@ -82,6 +85,8 @@ std::vector<Register> Lowering::lower(const Node& node, CodeBuilder& code, Mode 
       }
     case Node::Kind::Component: {
       const std::vector<Register> base = lower(*node.children[0], code, mode, hoist, set, out);
+      if (node.type == ValueType::Vector)  // row `component` of a tensor
+        return {base.begin() + node.component * d, base.begin() + (node.component + 1) * d};
       return {base[node.component]};
     }
     case Node::Kind::Unary: {
@@ -107,10 +112,9 @@ std::vector<Register> Lowering::lower(const Node& node, CodeBuilder& code, Mode 
         for (std::size_t c = 0; c < left.size(); ++c) value.push_back(code.op(node.opcode, left[c], right[c]));
       } else if (left.size() == 1) {  // scalar * vector
         for (Register r : right) value.push_back(code.op(node.opcode, left[0], r));
-      } else {  // vector * scalar, vector / scalar
+      } else {  // vector or tensor * scalar, ... / scalar
         for (Register l : left) value.push_back(code.op(node.opcode, l, right[0]));
       }
-      (void)d;
       return value;
     }
     case Node::Kind::Call: return lower_call(node, code, mode, hoist, set, out);
@@ -136,19 +140,16 @@ std::vector<Register> Lowering::lower_call(const Node& node, CodeBuilder& code, 
       for (std::size_t k = 1; k < node.children.size(); ++k) total = code.add(total, argument(k)[0]);
       return {code.divide(total, code.constant(static_cast<double>(node.children.size())))};
     }
-    case Resolution::MakeVector: {
-      std::vector<Register> value;
-      for (std::size_t k = 0; k < node.children.size(); ++k) value.push_back(argument(k)[0]);
-      return value;
-    }
+    case Resolution::MakeVector:
+    case Resolution::MakeTensor:
     case Resolution::Dot:
-    case Resolution::Norm: {
-      const std::vector<Register> a = argument(0);
-      const std::vector<Register> b = node.resolution == Resolution::Dot ? argument(1) : a;
-      Register sum = code.multiply(a[0], b[0]);
-      for (std::size_t c = 1; c < a.size(); ++c) sum = code.add(sum, code.multiply(a[c], b[c]));
-      return {node.resolution == Resolution::Norm ? code.op(OpCode::Sqrt, sum) : sum};
-    }
+    case Resolution::Norm:
+    case Resolution::Outer:
+    case Resolution::Transpose:
+    case Resolution::Determinant:
+    case Resolution::Adjugate:
+    case Resolution::Inverse:
+    case Resolution::Trace: return lower_algebra(node, code, mode, hoist, set, out);
     case Resolution::KernelValue:
     case Resolution::KernelGradient: {
       const Register radius = argument(0)[0];
@@ -201,12 +202,12 @@ std::vector<Lowering::Target> Lowering::neighbour_sums(const Node& node, int set
   const NeighbourOperator& op = *node.neighbour_operator;
   const Node& operand = *node.children[0];
   // The operand is read at i and at j straight from its field when it is a field or one component
-  // of a vector field: a wall image then gives its own value (images reflect vector fields as a
-  // whole). Anything else comes from a temporary computed per particle before the pass, which an
+  // of a vector or tensor field: a wall image then gives its own value (images map vector and
+  // tensor fields as a whole). Anything else comes from a temporary computed per particle before the pass, which an
   // image copies from its source unreflected.
   std::vector<Target> operand_components;
   const bool field_operand = operand.kind == Node::Kind::Name && operand.resolution == Resolution::Field;
-  const bool component_operand = operand.kind == Node::Kind::Component &&
+  const bool component_operand = operand.kind == Node::Kind::Component && operand.type == ValueType::Scalar &&
                                  operand.children[0]->kind == Node::Kind::Name &&
                                  operand.children[0]->resolution == Resolution::Field;
   if (field_operand) operand_components = components_of(operand.field);

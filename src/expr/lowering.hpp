@@ -2,7 +2,8 @@
 /// \file
 /// \brief Phase 4a: lowering checked expressions to fragments of scalar register code.
 ///
-/// Vectors are scalarised (a vector value is `dimension` registers); parameters and constants
+/// Vectors and tensors are scalarised (a vector value is `dimension` registers, a tensor
+/// `dimension`^2, row-major; lowering_algebra.cpp); parameters and constants
 /// fold (CodeBuilder); every neighbour operator becomes pair-sum fragments over a temporary (or
 /// straight into the equation's field when the equation is the operator alone); an operator's
 /// argument that is not a plain field is first computed into a temporary by a pointwise
@@ -40,6 +41,11 @@ class Lowering {
                               std::vector<Fragment>& out);
   std::vector<Register> lower_call(const Node& node, CodeBuilder& code, Mode mode, bool hoist, int set,
                                    std::vector<Fragment>& out);
+  /// vec, tensor, dot, norm, outer, transpose, det, adjugate, inverse, trace (lowering_algebra.cpp).
+  std::vector<Register> lower_algebra(const Node& node, CodeBuilder& code, Mode mode, bool hoist, int set,
+                                      std::vector<Fragment>& out);
+  std::vector<Register> lower_dot(const Node& node, CodeBuilder& code, Mode mode, bool hoist, int set,
+                                  std::vector<Fragment>& out);
   /// Pair sums of `sum(term)` into `targets` (a field per component; temporaries when empty).
   using Target = std::pair<int, int>;  ///< (field, component)
   std::vector<Target> pair_sum(const Node& node, int set, std::vector<Target> targets,

@@ -4,15 +4,21 @@
 /// Engrg. 180, eq. (26)-(29): L_i = (sum_j V_j grad W_ij (x) (x_j - x_i))^-1.
 #include "operators.hpp"
 
+#include "tensor_ops.hpp"
+
 namespace seiche::expr {
 namespace {
 
 // grad(f)_i = sum_j V_j (f_j - f_i) grad_i W_ij                        (seed eq. 6)
+// Of a vector u, row a is grad(u_a): the tensor grad(u)[a][b] = d u_a / d x_b, each row the same
+// code as the gradient of that component alone.
 std::vector<Register> grad_terms(PairOperands& p) {
-  const Register difference = p.code.subtract(p.at_j[0], p.at_i[0]);
-  const Register weight = p.code.multiply(p.volume_j, difference);
   std::vector<Register> terms;
-  for (int k = 0; k < p.dimension; ++k) terms.push_back(p.code.multiply(weight, p.kernel_gradient[k]));
+  for (std::size_t a = 0; a < p.at_i.size(); ++a) {
+    const Register difference = p.code.subtract(p.at_j[a], p.at_i[a]);
+    const Register weight = p.code.multiply(p.volume_j, difference);
+    for (int k = 0; k < p.dimension; ++k) terms.push_back(p.code.multiply(weight, p.kernel_gradient[k]));
+  }
   return terms;
 }
 
@@ -49,24 +55,25 @@ void correction_matrix_terms(PairOperands& p, std::vector<Register>& terms) {
 }
 
 // grad_corrected(f)_i = M_i^-1 sum_j V_j (f_j - f_i) grad_i W_ij: exact for linear f, since then
-// the raw sum is M_i grad f.
+// the raw sum is M_i grad f. Of a vector u, row a is grad_corrected(u_a).
 std::vector<Register> grad_corrected_terms(PairOperands& p) {
   std::vector<Register> terms = grad_terms(p);
   correction_matrix_terms(p, terms);
   return terms;
 }
 std::vector<Register> grad_corrected_finish(CodeBuilder& code, int d, const std::vector<Register>& sums) {
-  const std::vector<Register> raw(sums.begin(), sums.begin() + d);
-  const std::vector<Register> inverse = inverse_matrix(code, d, {sums.begin() + d, sums.end()});
+  const auto raw_count = static_cast<std::ptrdiff_t>(sums.size()) - d * d;  // d per operand component
+  const std::vector<Register> inverse = inverse_matrix(code, d, {sums.begin() + raw_count, sums.end()});
   std::vector<Register> result;
-  for (int row = 0; row < d; ++row) {
-    Register value = 0;
-    for (int column = 0; column < d; ++column) {
-      const Register product = code.multiply(inverse[row * d + column], raw[column]);
-      value = column == 0 ? product : code.add(value, product);
+  for (std::ptrdiff_t first = 0; first < raw_count; first += d)
+    for (int row = 0; row < d; ++row) {
+      Register value = 0;
+      for (int column = 0; column < d; ++column) {
+        const Register product = code.multiply(inverse[row * d + column], sums[first + column]);
+        value = column == 0 ? product : code.add(value, product);
+      }
+      result.push_back(value);
     }
-    result.push_back(value);
-  }
   return result;
 }
 
@@ -97,19 +104,21 @@ std::vector<Register> div_corrected_finish(CodeBuilder& code, int d, const std::
   return {trace};
 }
 
-const NeighbourOperator kGrad{"grad", ValueType::Scalar, ValueType::Vector,
+using V = ValueType;
+constexpr NeighbourOperator::Signature kNone{V::Invalid, V::Invalid};
+const NeighbourOperator kGrad{"grad", {{V::Scalar, V::Vector}, {V::Vector, V::Tensor}},
                               "sum_j V_j (f_j - f_i) gradW_ij", grad_terms, nullptr};
-const NeighbourOperator kDiv{"div", ValueType::Vector, ValueType::Scalar,
+const NeighbourOperator kDiv{"div", {{V::Vector, V::Scalar}, kNone},
                              "sum_j V_j (u_j - u_i) . gradW_ij", div_terms, nullptr};
-const NeighbourOperator kLaplace{"laplace", ValueType::Scalar, ValueType::Scalar,
+const NeighbourOperator kLaplace{"laplace", {{V::Scalar, V::Scalar}, kNone},
                                  "2 sum_j V_j (f_i - f_j) F_ij, F = (1/r) dW/dr", laplace_terms,
                                  laplace_finish};
 const NeighbourOperator kGradCorrected{
-    "grad_corrected", ValueType::Scalar, ValueType::Vector,
+    "grad_corrected", {{V::Scalar, V::Vector}, {V::Vector, V::Tensor}},
     "M_i^-1 sum_j V_j (f_j - f_i) gradW_ij, M_i = sum_j V_j gradW_ij (x) (x_j - x_i)",
     grad_corrected_terms, grad_corrected_finish};
 const NeighbourOperator kDivCorrected{
-    "div_corrected", ValueType::Vector, ValueType::Scalar,
+    "div_corrected", {{V::Vector, V::Scalar}, kNone},
     "trace(M_i^-1 sum_j V_j gradW_ij (x) (u_j - u_i))", div_corrected_terms, div_corrected_finish};
 
 }  // namespace
@@ -128,35 +137,34 @@ const NeighbourOperator* find_neighbour_operator(const std::string& name) {
   return nullptr;
 }
 
+ValueType neighbour_result(const NeighbourOperator& op, ValueType argument) {
+  for (const NeighbourOperator::Signature& signature : op.signatures)
+    if (signature.argument == argument && argument != ValueType::Invalid) return signature.result;
+  return ValueType::Invalid;
+}
+
+std::string accepted_arguments(const NeighbourOperator& op) {
+  std::string text = type_name(op.signatures[0].argument);
+  if (op.signatures[1].argument != ValueType::Invalid) text += std::string(" or ") + type_name(op.signatures[1].argument);
+  return text;
+}
+
+// M^-1 as multiplications by 1 / det M (one division per particle, where the language's
+// inverse(T) divides each component).
 std::vector<Register> inverse_matrix(CodeBuilder& c, int d, const std::vector<Register>& m) {
-  auto at = [&](int row, int column) { return m[row * d + column]; };
   if (d == 1) return {c.divide(c.constant(1.0), m[0])};
   if (d == 2) {
-    const Register det = c.subtract(c.multiply(at(0, 0), at(1, 1)), c.multiply(at(0, 1), at(1, 0)));
+    const Register det = determinant_of(c, d, m);
     const Register inv = c.divide(c.constant(1.0), det);
-    return {c.multiply(at(1, 1), inv), c.negate(c.multiply(at(0, 1), inv)),
-            c.negate(c.multiply(at(1, 0), inv)), c.multiply(at(0, 0), inv)};
+    return {c.multiply(m[3], inv), c.negate(c.multiply(m[1], inv)), c.negate(c.multiply(m[2], inv)),
+            c.multiply(m[0], inv)};
   }
-  // 3x3: inverse = adjugate / determinant; adjugate(r, c) = cofactor(c, r).
-  auto minor = [&](int r0, int r1, int c0, int c1) {
-    return c.subtract(c.multiply(at(r0, c0), at(r1, c1)), c.multiply(at(r0, c1), at(r1, c0)));
-  };
-  std::vector<Register> cofactor(9);
-  for (int row = 0; row < 3; ++row)
-    for (int column = 0; column < 3; ++column) {
-      const int r0 = row == 0 ? 1 : 0, r1 = row == 2 ? 1 : 2;
-      const int c0 = column == 0 ? 1 : 0, c1 = column == 2 ? 1 : 2;
-      const Register value = minor(r0, r1, c0, c1);
-      cofactor[row * 3 + column] = (row + column) % 2 ? c.negate(value) : value;
-    }
-  Register det = c.multiply(at(0, 0), cofactor[0]);
-  det = c.add(det, c.multiply(at(0, 1), cofactor[1]));
-  det = c.add(det, c.multiply(at(0, 2), cofactor[2]));
+  const Components cofactor = cofactor_matrix(c, d, m);
+  const Register det = determinant_from(c, d, m, cofactor);
   const Register inv = c.divide(c.constant(1.0), det);
   std::vector<Register> inverse(9);
   for (int row = 0; row < 3; ++row)
-    for (int column = 0; column < 3; ++column)
-      inverse[row * 3 + column] = c.multiply(cofactor[column * 3 + row], inv);
+    for (int column = 0; column < 3; ++column) inverse[row * 3 + column] = c.multiply(cofactor[column * 3 + row], inv);
   return inverse;
 }
 

@@ -26,8 +26,11 @@ struct PairOperands {
 
 struct NeighbourOperator {
   const char* name;
-  ValueType argument;
-  ValueType result;
+  /// An argument type it takes and the result it gives; the second is unused (Invalid) for an
+  /// operator of one signature. grad of a vector u is the tensor grad(u)[a][b] = d u_a / d x_b.
+  struct Signature {
+    ValueType argument, result;
+  } signatures[2];
   const char* formula;  ///< for the docs and `seiche check`
   /// The per-pair terms; each is summed over j into one temporary component.
   std::vector<Register> (*pair_terms)(PairOperands& pair);
@@ -37,6 +40,10 @@ struct NeighbourOperator {
 
 const std::vector<const NeighbourOperator*>& neighbour_operators();
 const NeighbourOperator* find_neighbour_operator(const std::string& name);
+/// The result of `op` for an argument of type `argument`; Invalid when it takes no such argument.
+ValueType neighbour_result(const NeighbourOperator& op, ValueType argument);
+/// The argument types `op` takes, for messages: "a scalar", "a scalar or a vector".
+std::string accepted_arguments(const NeighbourOperator& op);
 
 /// The inverse of the dimension x dimension matrix `m` (row-major registers), closed form
 /// (Cramer's rule) for 1, 2 and 3 dimensions.

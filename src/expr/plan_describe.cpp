@@ -43,7 +43,7 @@ std::string field_component(const Plan& plan, int field, int component) {
   if (field < 0 || field >= static_cast<int>(plan.fields.size())) return "?";
   const PlanField& f = plan.fields[field];
   if (f.type == FieldType::Scalar) return f.name;
-  return f.name + "." + "xyz"[component];
+  return f.name + "." + component_name(f.type, plan.dimension, component);
 }
 
 void describe_program(std::ostringstream& out, const Plan& plan, const std::string& title, const Program& program,
@@ -81,7 +81,7 @@ std::string Plan::describe() const {
   out << "plan (" << dimension << "D)\n";
   out << "fields:";
   for (const PlanField& field : fields) {
-    out << "\n  " << field.name << " (" << (field.type == FieldType::Vector ? "vector" : "scalar") << ", "
+    out << "\n  " << field.name << " (" << field_type_name(field.type) << ", "
         << role_name(field.role);
     if (field.role == PlanField::Role::Rate && field.rate_of >= 0) out << " of " << fields[field.rate_of].name;
     if (field.written_to_output) out << ", output";

@@ -1,9 +1,11 @@
 #include "sema.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "operators.hpp"
+#include "tensor_types.hpp"
 
 namespace seiche::expr {
 
@@ -271,15 +273,13 @@ class Checker {
       node.dependence = kConstant;
       return argument_ok ? ValueType::Scalar : ValueType::Invalid;
     }
-    if (name == "vec") {
-      node.resolution = Resolution::MakeVector;
-      const bool ok = no_keywords(node) & arity(node, symbols_.dimension);
-      return ok && arguments(node, context, ValueType::Scalar) ? ValueType::Vector : ValueType::Invalid;
-    }
-    if (name == "dot" || name == "norm") {
-      node.resolution = name == "dot" ? Resolution::Dot : Resolution::Norm;
-      const bool ok = no_keywords(node) & arity(node, name == "dot" ? 2 : 1);
-      return ok && arguments(node, context, ValueType::Vector) ? ValueType::Scalar : ValueType::Invalid;
+    if (const AlgebraFunction* algebra = find_algebra_function(name)) {
+      node.resolution = algebra->resolution;
+      const bool ok = no_keywords(node) & arity(node, algebra->arity < 0 ? symbols_.dimension : algebra->arity);
+      if (!ok || !arguments(node, context, ValueType::Invalid)) return ValueType::Invalid;
+      std::vector<ValueType> types;
+      for (const auto& child : node.children) types.push_back(child->type);
+      return apply(algebra_call_type(*algebra, types), node);
     }
     if (name == "W" || name == "gradW") {
       node.resolution = name == "W" ? Resolution::KernelValue : Resolution::KernelGradient;
@@ -312,12 +312,14 @@ class Checker {
       if (!arity(node, 1)) return ValueType::Invalid;
       const ValueType type = check(*node.children[0], Context::Pointwise);
       if (type == ValueType::Invalid || !keywords_ok) return ValueType::Invalid;
-      if (type != neighbour->argument)
-        return error(node.children[0]->offset, "'" + name + "' expects " + type_name(neighbour->argument) +
+      const ValueType result = neighbour_result(*neighbour, type);
+      if (result == ValueType::Invalid)
+        return error(node.children[0]->offset, "'" + name + "' expects " + accepted_arguments(*neighbour) +
                                                    " argument, got " + type_name(type));
-      return neighbour->result;
+      return result;
     }
-    std::vector<std::string> names{"vec", "dot", "norm", "sum", "W", "gradW"};
+    std::vector<std::string> names{"sum", "W", "gradW"};
+    for (const auto& f : algebra_functions()) names.push_back(f.name);
     for (const auto& f : kPointwiseFunctions) names.push_back(f.name);
     for (const auto& r : kReductions) names.push_back(r.name);
     for (const NeighbourOperator* op : neighbour_operators()) names.push_back(op->name);
@@ -325,6 +327,34 @@ class Checker {
     const std::string suggestion = closest_match(name, names);
     if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
     return error(node.offset, message);
+  }
+
+  /// The result of a type rule, or its error reported at the call or the argument concerned.
+  ValueType apply(const TypeRule& rule, const Node& node) {
+    if (rule.type != ValueType::Invalid) return rule.type;
+    return error(rule.argument < 0 ? node.offset : node.children[rule.argument]->offset, rule.message);
+  }
+
+  /// `.x` of a vector (a scalar), `.x` of a tensor (its row x, a vector), `.xy` of a tensor
+  /// (T[x][y], a scalar).
+  ValueType check_component(Node& node, ValueType base) {
+    const std::string& text = node.text;
+    int axes[2] = {-1, -1};
+    for (std::size_t k = 0; k < text.size() && k < 2; ++k)
+      for (int a = 0; a < 3; ++a)
+        if (text[k] == kComponentNames[a][0]) axes[k] = a;
+    const bool pair = text.size() == 2;
+    if (text.size() > 2 || axes[0] < 0 || (pair && axes[1] < 0))
+      return error(node.offset + 1, "unknown component '" + text + "'; components are x, y and z" +
+                                        (text.size() == 1 ? "" : " (and pairs such as xy of a tensor)"));
+    if (base == ValueType::Scalar || (pair && base == ValueType::Vector))
+      return error(node.offset, "'." + text + "' takes a component of " + (pair ? "a tensor" : "a vector") +
+                                    ", but this is " + type_name(base));
+    if (std::max(axes[0], axes[1]) >= symbols_.dimension)
+      return error(node.offset + 1, "component '" + text + "' does not exist in " +
+                                        std::to_string(symbols_.dimension) + "D");
+    node.component = pair ? axes[0] * symbols_.dimension + axes[1] : axes[0];
+    return base == ValueType::Tensor && !pair ? ValueType::Vector : ValueType::Scalar;
   }
 
   ValueType check_node(Node& node, Context context) {
@@ -338,18 +368,7 @@ class Checker {
         const ValueType base = check(*node.children[0], context);
         node.dependence = node.children[0]->dependence;
         if (base == ValueType::Invalid) return base;
-        int component = -1;
-        for (int k = 0; k < 3; ++k)
-          if (node.text == kComponentNames[k]) component = k;
-        if (component < 0)
-          return error(node.offset + 1, "unknown component '" + node.text + "'; components are x, y and z");
-        if (base != ValueType::Vector)
-          return error(node.offset, "'." + node.text + "' takes a component of a vector, but this is a scalar");
-        if (component >= symbols_.dimension)
-          return error(node.offset + 1, "component '" + node.text + "' does not exist in " +
-                                            std::to_string(symbols_.dimension) + "D");
-        node.component = component;
-        return ValueType::Scalar;
+        return check_component(node, base);
       }
       case Node::Kind::Unary: {
         const ValueType type = check(*node.children[0], context);
@@ -362,8 +381,9 @@ class Checker {
         const ValueType then_type = check(*node.children[1], context);
         const ValueType else_type = check(*node.children[2], context);
         for (auto& child : node.children) node.dependence |= child->dependence;
-        if (condition == ValueType::Vector)
-          return error(node.children[0]->offset, "the condition of '?:' must be a scalar, got a vector");
+        if (condition == ValueType::Vector || condition == ValueType::Tensor)
+          return error(node.children[0]->offset,
+                       std::string("the condition of '?:' must be a scalar, got ") + type_name(condition));
         if (condition == ValueType::Invalid || then_type == ValueType::Invalid ||
             else_type == ValueType::Invalid)
           return ValueType::Invalid;
@@ -390,23 +410,7 @@ class Checker {
         {"||", OpCode::Or}};
     node.opcode = opcodes.at(op);
     if (left == ValueType::Invalid || right == ValueType::Invalid) return ValueType::Invalid;
-    const bool vector_left = left == ValueType::Vector, vector_right = right == ValueType::Vector;
-    if (!vector_left && !vector_right) return ValueType::Scalar;
-    if (op == "+" || op == "-") {
-      if (vector_left && vector_right) return ValueType::Vector;
-      return error(node.offset, "'" + op + "' between " + type_name(left) + " and " + type_name(right));
-    }
-    if (op == "*") {
-      if (vector_left && vector_right)
-        return error(node.offset, "'*' between two vectors; use dot(a, b) for the scalar product");
-      return ValueType::Vector;
-    }
-    if (op == "/") {
-      if (!vector_right) return ValueType::Vector;
-      return error(node.offset, "'/' by a vector; only a vector divided by a scalar is defined");
-    }
-    return error(node.offset, "'" + op + "' needs scalars, got " + type_name(left) + " and " +
-                                  type_name(right) + (op == "^" ? " (for |v|^2 write dot(v, v))" : ""));
+    return apply(binary_operator_type(op, left, right), node);
   }
 
   const Symbols& symbols_;

@@ -15,8 +15,7 @@ FieldId ParticleStore::add_field(const std::string& name, FieldType type) {
   const FieldId existing = find_field(name);
   if (existing >= 0) return fields_[existing].type == type ? existing : -1;
   Field field{name, type, {}};
-  field.components.assign(type == FieldType::Vector ? dimension_ : 1,
-                          std::vector<double>(size_, 0.0));
+  field.components.assign(seiche::component_count(type, dimension_), std::vector<double>(size_, 0.0));
   fields_.push_back(std::move(field));
   return static_cast<FieldId>(fields_.size() - 1);
 }

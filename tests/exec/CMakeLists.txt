@@ -14,6 +14,7 @@ seiche_add_test(test_sph_operators
   SOURCES
     sph_sum_test.cpp
     sph_grad_test.cpp
+    sph_tensor_grad_test.cpp
     sph_div_test.cpp
     sph_laplace_test.cpp
   LIBS seiche_exec seiche_expr

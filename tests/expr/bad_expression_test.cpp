@@ -73,26 +73,8 @@ const BadExpression kBadExpressions[] = {
 
 TEST(BadExpression, EachReportsItsMessageAtItsColumn) {
   EXPECT_GE(std::size(kBadExpressions), 30u);
-  for (const BadExpression& bad : kBadExpressions) {
-    Model model = make_model({"b", "q", "V", "R"}, {"v"});
-    EquationGroup group;
-    group.name = "step";
-    Equation equation;
-    equation.field = "q";
-    equation.expression = {bad.expression, {"test.xml", 10, 1}};
-    equation.where = {"test.xml", 10, 1};
-    group.equations.push_back(equation);
-    model.groups.push_back(group);
-    DiagnosticSink diagnostics;
-    EXPECT_FALSE(expr::compile_model(model, diagnostics)) << bad.expression;
-    ASSERT_GE(diagnostics.error_count(), 1) << bad.expression;
-    const Diagnostic& first = diagnostics.all()[0];
-    EXPECT_EQ(first.message, bad.message) << bad.expression;
-    EXPECT_EQ(first.where.line, 10) << bad.expression;
-    EXPECT_EQ(first.where.column, bad.column) << bad.expression << ": " << format(first);
-    EXPECT_EQ(first.where.file, "test.xml");
-    EXPECT_EQ(diagnostics.error_count(), 1) << bad.expression << "\n" << diagnostics.format_all();
-  }
+  for (const BadExpression& bad : kBadExpressions)
+    expect_single_error(make_model({"b", "q", "V", "R"}, {"v"}), bad.expression, bad.message, bad.column);
 }
 
 TEST(BadExpression, FormattedErrorShowsTheLineAndACaretUnderTheColumn) {

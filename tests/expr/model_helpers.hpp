@@ -2,6 +2,8 @@
 /// \file
 /// \brief Small builders of Models for the compiler's tests: a 2D case with scalar fields and one
 /// group of equations given as "field = expression" or "d(field)/dt = expression" lines.
+#include <gtest/gtest.h>
+
 #include <string>
 #include <vector>
 
@@ -46,6 +48,28 @@ inline EquationGroup make_group(const std::vector<std::string>& equations, const
   int line = 10;
   for (const auto& text : equations) group.equations.push_back(make_equation(text, line++));
   return group;
+}
+
+/// Compiles `model` with one group `q = expression` (the expression from column 1 of line 10 of
+/// test.xml) and expects exactly one error: `message`, at that line and `column`.
+inline void expect_single_error(Model model, const std::string& expression, const std::string& message, int column) {
+  EquationGroup group;
+  group.name = "step";
+  Equation equation;
+  equation.field = "q";
+  equation.expression = {expression, {"test.xml", 10, 1}};
+  equation.where = {"test.xml", 10, 1};
+  group.equations.push_back(equation);
+  model.groups.push_back(group);
+  DiagnosticSink diagnostics;
+  EXPECT_FALSE(expr::compile_model(model, diagnostics)) << expression;
+  ASSERT_GE(diagnostics.error_count(), 1) << expression;
+  const Diagnostic& first = diagnostics.all()[0];
+  EXPECT_EQ(first.message, message) << expression;
+  EXPECT_EQ(first.where.line, 10) << expression;
+  EXPECT_EQ(first.where.column, column) << expression << ": " << format(first);
+  EXPECT_EQ(first.where.file, "test.xml");
+  EXPECT_EQ(diagnostics.error_count(), 1) << expression << "\n" << diagnostics.format_all();
 }
 
 /// Counts stages of `kind` in `program`.

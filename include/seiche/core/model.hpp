@@ -13,7 +13,17 @@
 
 namespace seiche {
 
-enum class FieldType { Scalar, Vector };
+/// A field's value at a particle: a number, a vector of the case dimension d, or a d x d tensor.
+/// A tensor T is stored row-major: component a d + b holds T[a][b].
+enum class FieldType { Scalar, Vector, Tensor };
+
+/// The number of component arrays of a field: 1, d or d * d.
+int component_count(FieldType type, int dimension);
+/// The name of component `component`: "" for a scalar; "x", "y", "z" for a vector; "xx", "xy",
+/// ... (row, then column) for a tensor.
+std::string component_name(FieldType type, int dimension, int component);
+/// "scalar", "vector" or "tensor", as in the case file.
+const char* field_type_name(FieldType type);
 
 /// A named value, evaluated from its expression (parameters may use earlier ones; `--set` overrides).
 struct Parameter {

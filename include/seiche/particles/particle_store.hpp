@@ -1,13 +1,14 @@
 #pragma once
 /// \file
-/// \brief Struct-of-arrays particle storage: named scalar and vector fields, in 1, 2 or 3
+/// \brief Struct-of-arrays particle storage: named scalar, vector and tensor fields, in 1, 2 or 3
 /// dimensions, for several particle sets, plus temporary ghost (mirror / periodic) particles.
 ///
 /// Layout. Particles of set 0 come first, then set 1, ...: each set is a contiguous range
 /// [set_begin(s), set_end(s)). After the real particles come the ghosts [real_count(), size()):
 /// images of real particles made by the boundary module, seen only as neighbours (j), never
 /// advanced, never written to output. A vector field of the case dimension d is stored as d
-/// separate component arrays (so every array is a plain `double*`, and the compiler scalarises).
+/// separate component arrays, a tensor field as d * d (row-major: component a d + b is T[a][b]),
+/// so every array is a plain `double*`, and the compiler scalarises.
 /// Every particle has a stable 64-bit id that survives reordering.
 #include <cstdint>
 #include <string>
@@ -33,7 +34,7 @@ class ParticleStore {
   FieldId find_field(const std::string& name) const;
   const std::string& field_name(FieldId field) const;
   FieldType field_type(FieldId field) const;
-  /// 1 for a scalar, dimension() for a vector.
+  /// 1 for a scalar, dimension() for a vector, dimension()^2 for a tensor (row-major).
   int component_count(FieldId field) const;
   int field_count() const { return static_cast<int>(fields_.size()); }
   FieldId position() const { return 0; }
