@@ -28,7 +28,7 @@ std::size_t estimate_bytes_per_particle(const Model& model) {
   // x (dimension components) and id, then every declared field.
   std::size_t components = static_cast<std::size_t>(model.dimension) + 1;
   for (const FieldDecl& field : model.fields)
-    components += field.type == FieldType::Vector ? static_cast<std::size_t>(model.dimension) : 1;
+    components += static_cast<std::size_t>(component_count(field.type, model.dimension));
   const std::size_t field_bytes = 4 * 8 * components;  // state, fresh results, integrator, ghosts
   const std::size_t neighbour_bytes = 64 * 4;          // a neighbour list of 64 uint32 indices
   const std::size_t sort_bytes = 4 * 8;                // cell index, permutation, offsets

@@ -68,7 +68,8 @@ void read_declarations(const Element* root, CaseContext& context, Model& model) 
       }
       FieldDecl field;
       field.name = name;
-      field.type = context.word(element, "type") == "vector" ? FieldType::Vector : FieldType::Scalar;
+      const std::string type = context.word(element, "type");
+      field.type = type == "tensor" ? FieldType::Tensor : type == "vector" ? FieldType::Vector : FieldType::Scalar;
       field.where = context.where(element);
       model.fields.push_back(std::move(field));
     }

@@ -49,12 +49,14 @@ void read_limits(const Element* root, CaseContext& context, Model& model) {
     }
     const FieldDecl* declared = model.find_field(limit.field);
     const bool is_vector = limit.field == "x" || (declared && declared->type == FieldType::Vector);
-    if (valid && is_vector && limit.max && *limit.max < 0) {
+    const bool is_tensor = declared && declared->type == FieldType::Tensor;
+    if (valid && (is_vector || is_tensor) && limit.max && *limit.max < 0) {
       context.error_at_attribute(element, "max",
                                  "attribute 'max' of <limit> is " + number_text(*limit.max) +
-                                     ", but '" + limit.field +
-                                     "' is a vector: the limit bounds its norm, which is never "
-                                     "negative");
+                                     ", but '" + limit.field + "' is a " +
+                                     (is_tensor ? "tensor: the limit bounds its Frobenius norm"
+                                                : "vector: the limit bounds its norm") +
+                                     ", which is never negative");
       valid = false;
     }
     if (valid) model.limits.push_back(std::move(limit));

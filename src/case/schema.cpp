@@ -59,7 +59,9 @@ std::vector<ElementSchema> make_elements() {
        "The per-particle fields (besides the built-in position `x` and `id`).", {}},
       {"field", {"fields"}, Occurs::Many, "", Content::Empty, "A per-particle field.",
        {required("name", T::Name, "The field's name (unique; not a parameter name)."),
-        choice("type", {"scalar", "vector"}, "scalar", "A number, or a vector of `dimension` components."),
+        choice("type", {"scalar", "vector", "tensor"}, "scalar",
+               "A number, a vector of `dimension` components, or a `dimension` x `dimension` tensor "
+               "(stored row-major; docs/expressions.md, \"Tensors\")."),
         optional("doc", T::Text, "", "What the field means, with its unit.")}},
 
       {"particles", {"case"}, Occurs::OneOrMore, "", Content::Empty,
@@ -159,7 +161,8 @@ std::vector<ElementSchema> make_elements() {
       {"limit", {"case"}, Occurs::Many, "", Content::Empty,
        "A bound on a field, checked after every step: a particle outside it stops the run as a "
        "numerical failure (exit code 3) and the last good state is written.",
-       {required("field", T::Name, "The declared field (or `x`) it bounds; for a vector field, its norm."),
+       {required("field", T::Name, "The declared field (or `x`) it bounds; for a vector field, its norm; for a tensor "
+                 "field, its Frobenius norm."),
         optional("min", T::Number, "", "The lowest value allowed (at least one of min and max)."),
         optional("max", T::Number, "", "The highest value allowed (greater than min).")}},
   };

@@ -65,7 +65,7 @@ void check_consistent(const Checkpoint& checkpoint, const std::string& path) {
   std::size_t components = 0;
   for (std::size_t f = 0; f < checkpoint.field_names.size(); ++f) {
     const int count = checkpoint.field_components[f];
-    if (count != 1 && count != checkpoint.dimension)
+    if (count != 1 && count != checkpoint.dimension && count != checkpoint.dimension * checkpoint.dimension)
       throw bad_checkpoint(path, "field '" + checkpoint.field_names[f] + "' has " +
                                      std::to_string(count) + " components");
     components += static_cast<std::size_t>(count);
@@ -101,7 +101,7 @@ Checkpoint decode_payload(std::string_view payload, const std::string& path) {
   for (std::size_t f = 0; f < fields; ++f) {
     checkpoint.field_names.push_back(in.text());
     checkpoint.field_components.push_back(in.i32());
-    if (checkpoint.field_components.back() < 1 || checkpoint.field_components.back() > 3)
+    if (checkpoint.field_components.back() < 1 || checkpoint.field_components.back() > 9)
       throw bad_checkpoint(path, "field '" + checkpoint.field_names.back() + "' has " +
                                      std::to_string(checkpoint.field_components.back()) +
                                      " components");

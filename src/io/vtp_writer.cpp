@@ -6,6 +6,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <set>
@@ -41,6 +42,24 @@ vtkSmartPointer<vtkDoubleArray> three_component_array(const ParticleStore& store
     const double* in = c < components ? store.component(field, c) : nullptr;
     for (std::size_t p = begin; p < end; ++p) out[3 * (p - begin) + c] = in ? in[p] : 0.0;
   }
+  return array;
+}
+
+/// A 9-component array (ParaView's tensor: component 3 a + b is T[a][b], a, b = x, y, z) of a
+/// d x d tensor field; the rows and columns beyond d (1D, 2D) are zero.
+vtkSmartPointer<vtkDoubleArray> nine_component_array(const ParticleStore& store, FieldId field,
+                                                     std::size_t begin, std::size_t end) {
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetNumberOfComponents(9);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(end - begin));
+  double* out = array->GetPointer(0);
+  std::fill(out, out + 9 * (end - begin), 0.0);
+  const int d = store.dimension();
+  for (int a = 0; a < d; ++a)
+    for (int b = 0; b < d; ++b) {
+      const double* in = store.component(field, a * d + b);
+      for (std::size_t p = begin; p < end; ++p) out[9 * (p - begin) + 3 * a + b] = in[p];
+    }
   return array;
 }
 
@@ -95,10 +114,12 @@ vtkNew<vtkPolyData> make_poly_data(const ParticleStore& store, std::size_t begin
   vtkPointData* point_data = poly_data->GetPointData();
   for (const OutputField& output : fields) {
     if (output.name == "id") continue;
-    vtkSmartPointer<vtkDoubleArray> array =
-        store.field_type(output.field) == FieldType::Vector
-            ? three_component_array(store, output.field, begin, end)
-            : scalar_array(store, output.field, begin, end);
+    vtkSmartPointer<vtkDoubleArray> array;
+    switch (store.field_type(output.field)) {
+      case FieldType::Scalar: array = scalar_array(store, output.field, begin, end); break;
+      case FieldType::Vector: array = three_component_array(store, output.field, begin, end); break;
+      case FieldType::Tensor: array = nine_component_array(store, output.field, begin, end); break;
+    }
     array->SetName(output.name.c_str());
     point_data->AddArray(array);
   }

@@ -129,6 +129,21 @@ double mapped_coordinate(const double linear[3][3], const double offset[3], int 
   return value;
 }
 
+/// A tensor's image L T L^T (`tensor` and `image` row-major d x d): first the columns of L T,
+/// each L times a column of T, then each row of the image, L times a row of L T (so
+/// (L T L^T)[r][c] = sum_k (L T)[r][k] L[c][k]). Each product is mapped_coordinate's, so an axis
+/// reflection flips signs exactly.
+void map_tensor(const double linear[3][3], const double* tensor, double* image, int d) {
+  double left[9];  // L T
+  for (int c = 0; c < d; ++c) {
+    double column[3] = {0, 0, 0};
+    for (int k = 0; k < d; ++k) column[k] = tensor[k * d + c];
+    for (int r = 0; r < d; ++r) left[r * d + c] = mapped_coordinate(linear, no_offset, r, column, d);
+  }
+  for (int r = 0; r < d; ++r)
+    for (int c = 0; c < d; ++c) image[r * d + c] = mapped_coordinate(linear, no_offset, c, left + r * d, d);
+}
+
 }  // namespace
 
 namespace {
@@ -358,6 +373,10 @@ void GhostBoundary::refresh(ParticleStore& store, const std::vector<FieldId>& fi
       for (std::ptrdiff_t g = 0; g < ghosts; ++g) value[real + g] = value[images_[g].source];
       continue;
     }
+    if (store.field_type(field) == FieldType::Tensor) {
+      refresh_tensor(store, field);
+      continue;
+    }
     const bool is_position = field == store.position();
     double* component[3] = {nullptr, nullptr, nullptr};
     for (int c = 0; c < d; ++c) component[c] = store.component(field, c);
@@ -370,6 +389,22 @@ void GhostBoundary::refresh(ParticleStore& store, const std::vector<FieldId>& fi
         component[r][real + g] =
             mapped_coordinate(image.linear, is_position ? image.offset : no_offset, r, source, d);
     }
+  }
+}
+
+void GhostBoundary::refresh_tensor(ParticleStore& store, FieldId field) const {
+  const std::size_t real = store.real_count();
+  const auto ghosts = static_cast<std::ptrdiff_t>(std::min(images_.size(), store.ghost_count()));
+  const int d = dimension_, count = d * d;
+  double* component[9] = {};
+  for (int c = 0; c < count; ++c) component[c] = store.component(field, c);
+#pragma omp parallel for schedule(static) if (ghosts > 20000)
+  for (std::ptrdiff_t g = 0; g < ghosts; ++g) {
+    const Image& image = images_[g];
+    double source[9] = {}, mapped[9] = {};
+    for (int c = 0; c < count; ++c) source[c] = component[c][image.source];
+    map_tensor(image.linear, source, mapped, d);
+    for (int c = 0; c < count; ++c) component[c][real + g] = mapped[c];
   }
 }
 

@@ -65,16 +65,20 @@ std::optional<NumericalFailure> find_limit_violation(const ParticleStore& store,
             store, *i, limit_broken(name, false, value[*i], value[*i] > limit.upper, limit), name);
       continue;
     }
-    // The norm against [lower, upper] as the squared norm against the squared bounds: no square
-    // root per particle. A negative upper bound admits no norm, a lower one <= 0 excludes none.
+    // The norm (a tensor's Frobenius norm) against [lower, upper] as the squared norm against the
+    // squared bounds: no square root per particle. A negative upper bound admits no norm, a lower
+    // one <= 0 excludes none.
     const int components = store.component_count(limit.field);
     const double* const vx = store.component(limit.field, 0);
     const double* const vy = components > 1 ? store.component(limit.field, 1) : nullptr;
     const double* const vz = components > 2 ? store.component(limit.field, 2) : nullptr;
+    const double* rest[6] = {};  // a tensor's components 3 to 8
+    for (int c = 3; c < components; ++c) rest[c - 3] = store.component(limit.field, c);
     const auto squared_norm = [=](std::size_t k) {  // the branches are loop-invariant
       double sum = vx[k] * vx[k];
       if (vy) sum += vy[k] * vy[k];
       if (vz) sum += vz[k] * vz[k];
+      for (int c = 3; c < components; ++c) sum += rest[c - 3][k] * rest[c - 3][k];
       return sum;
     };
     const double lower =

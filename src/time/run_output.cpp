@@ -19,7 +19,8 @@ std::vector<std::string> probe_column_names(const ParticleStore& store,
   for (const auto& [field, component] : columns)
     names.push_back(store.field_type(field) == FieldType::Scalar
                         ? store.field_name(field)
-                        : store.field_name(field) + "." + kAxisNames[component]);
+                        : store.field_name(field) + "." +
+                              component_name(store.field_type(field), store.dimension(), component));
   return names;
 }
 

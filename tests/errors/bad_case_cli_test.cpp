@@ -116,8 +116,8 @@ const std::vector<BadInput>& bad_inputs() {
        {"bad.xml:19: error: component 'y' does not exist in 1D"}},
       {"FractionalInteger", {{"frames=\"1\"", "frames=\"1.5\""}}, "",
        {"bad.xml:25: error: attribute 'frames' of <output> must be a whole number, but it is 1.5"}},
-      {"UnknownFieldType", {{"type=\"vector\"", "type=\"tensor\""}}, "",
-       {"bad.xml:11: error: attribute 'type' of <field> is 'tensor' (allowed values: 'scalar' or 'vector')"}},
+      {"UnknownFieldType", {{"type=\"vector\"", "type=\"matrix\""}}, "",
+       {"bad.xml:11: error: attribute 'type' of <field> is 'matrix' (allowed values: 'scalar', 'vector' or 'tensor')"}},
       // Circular parameter definitions.
       {"CircularParameters", {{">0.25<", ">L/4<"}, {">1<", ">8*dx<"}}, "",
        {"bad.xml:4: error: circular parameter references: 'dx' uses 'L', which uses 'dx'"}},

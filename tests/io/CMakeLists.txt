@@ -5,6 +5,7 @@ seiche_add_test(test_io
     pvd_collection_test.cpp
     csv_writer_test.cpp
     checkpoint_test.cpp
+    tensor_io_test.cpp
     run_log_test.cpp
   LIBS seiche_io VTK::IOXML VTK::CommonCore VTK::CommonDataModel tinyxml2::tinyxml2
   LABELS io)

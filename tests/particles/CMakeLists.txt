@@ -4,6 +4,7 @@ seiche_add_test(test_particles
     particle_store_test.cpp
     neighbour_search_test.cpp
     ghost_boundary_test.cpp
+    ghost_tensor_test.cpp
     neighbour_skin_test.cpp
     candidate_scan_test.cpp
     cell_grid_test.cpp

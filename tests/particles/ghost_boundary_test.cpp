@@ -10,34 +10,10 @@
 #include "seiche/particles/boundary.hpp"
 #include "seiche/particles/kernel.hpp"
 #include "seiche/particles/neighbour_search.hpp"
+#include "wall_builders.hpp"
 
 namespace seiche {
 namespace {
-
-Boundary box_wall(std::array<double, 3> lower, std::array<double, 3> upper) {
-  Boundary wall;
-  wall.kind = Boundary::Kind::Wall;
-  wall.shape.kind = Shape::Kind::Box;
-  wall.shape.lower = lower;
-  wall.shape.upper = upper;
-  return wall;
-}
-
-Boundary ellipse_wall(double cx, double cy, double a, double b) {
-  Boundary wall;
-  wall.kind = Boundary::Kind::Wall;
-  wall.shape.kind = Shape::Kind::Ellipse;
-  wall.shape.centre = {cx, cy, 0};
-  wall.shape.semi_axes = {a, b, 0};
-  return wall;
-}
-
-Boundary axis_boundary(Boundary::Kind kind, int axis) {
-  Boundary boundary;
-  boundary.kind = kind;
-  boundary.axis = axis;
-  return boundary;
-}
 
 struct TwoDimensionalStore {
   ParticleStore store{2};

@@ -4,3 +4,4 @@ seiche_add_test(time_run_test SOURCES run_control_test.cpp restart_test.cpp part
   LIBS seiche_time seiche_case)
 seiche_add_test(time_heat_2d_test SOURCES heat_2d_test.cpp LIBS seiche_time seiche_case)
 seiche_add_test(time_limit_check_test SOURCES limit_check_test.cpp LIBS seiche_time)
+seiche_add_test(time_tensor_run_test SOURCES tensor_run_test.cpp LIBS seiche_time seiche_case)

@@ -27,7 +27,7 @@ struct Checkpoint {
   std::vector<std::size_t> set_sizes;
   std::vector<std::uint64_t> ids;  ///< one per real particle, in storage order
   std::vector<std::string> field_names;
-  std::vector<int> field_components;  ///< 1 for a scalar, dimension for a vector
+  std::vector<int> field_components;  ///< 1 for a scalar, dimension for a vector, dimension^2 for a tensor
   /// One array of ids.size() values per field component: field 0 components 0..c-1, then
   /// field 1, ...
   std::vector<std::vector<double>> data;

@@ -2,9 +2,11 @@
 /// \file
 /// \brief Ghost particles: the mirror images that stand in for what lies beyond a solid wall, or
 /// the translated copies across a periodic axis. A ghost copies every scalar field of its source
-/// particle and reflects every vector field (a mirror image is mirror-symmetric in every field,
-/// which gives free slip for velocity and carries the source's free surface, numerics.md trap 3).
-/// Periodic ghosts copy vectors unchanged.
+/// particle, reflects every vector field v -> L v and maps every tensor field T -> L T L^T, L the
+/// image's linear map (a mirror image is mirror-symmetric in every field, which gives free slip
+/// for velocity and carries the source's free surface, numerics.md trap 3; L T L^T is the
+/// gradient of the mirrored vector field, when T is the gradient of a vector field). Periodic
+/// ghosts copy vectors and tensors unchanged (L = I).
 ///
 ///   check_boundaries(model.boundaries, dimension, sink);   // at case validation
 ///   GhostBoundary ghosts(model.boundaries, dimension, lower, upper);
@@ -71,8 +73,8 @@ class GhostBoundary {
   /// follow.
   ImagePoints candidate_points() const;
   std::size_t candidate_count() const { return candidates_.size(); }
-  /// Copies the current values of `fields` from sources into ghosts (vectors mapped; the
-  /// position field, if listed, is recomputed from the source's position).
+  /// Copies the current values of `fields` from sources into ghosts (vectors and tensors mapped;
+  /// the position field, if listed, is recomputed from the source's position).
   void refresh(ParticleStore& store, const std::vector<FieldId>& fields) const;
   /// Reflects particles that left a wall's interior back inside it (and their normal velocity,
   /// if `velocity_field` >= 0); wraps positions across periodic axes. Returns how many moved.
@@ -123,6 +125,8 @@ class GhostBoundary {
   /// Ghosts from the marked candidates: images_, the store's ghost range, ids, every field;
   /// and the candidates' current positions.
   void place_ghosts(ParticleStore& store);
+  /// refresh() of one tensor field: T -> L T L^T.
+  void refresh_tensor(ParticleStore& store, FieldId field) const;
 
   int dimension_;
   double lower_[3] = {0, 0, 0}, upper_[3] = {0, 0, 0};

@@ -7,7 +7,8 @@
 /// - `diagnostics.csv`, a row per frame: t, step, dt, particles, volume, kinetic_energy,
 ///   max_speed, the case's diagnostic columns, then capped_iterations (see docs/integrators.md);
 /// - `probe_<name>.csv` per probe or transect, a row per point per frame: t, point, x[, y[, z]],
-///   then each field (vectors as name.x, name.y, name.z);
+///   then each field (vectors as name.x, name.y, name.z; tensors as name.xx, name.xy, ... row by
+///   row);
 /// - `checkpoints/<name>_NNNNNN.chk` (NNNNNN the step).
 #include <array>
 #include <cstdint>
