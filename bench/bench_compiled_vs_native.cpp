@@ -88,7 +88,7 @@ Model bench_model(int only) {
   const std::pair<const char*, double> parameters[] = {
       {"g", kGravity}, {"n", kManning}, {"alpha", kViscosityAlpha}};
   for (const auto& [name, value] : parameters)
-    model.parameters.push_back({name, value, {std::to_string(value), {}}, false});
+    model.parameters.push_back(constant_parameter(name, value, std::to_string(value)));
   for (int k = only; k <= only; ++k) {
     EquationGroup group;
     group.name = "equation" + std::to_string(k);

@@ -1,6 +1,7 @@
 /// \file
 /// \brief Compiled against native, whole cases (docs/benchmarks.md, "Native cases"): one time
-/// step of xml_cases/heat_2d.xml and of xml_cases/lake_ellipse.xml as `seiche run` takes it (the
+/// step of xml_cases/heat_2d.xml and of lake_ellipse (bench/native/lake_ellipse_components.xml:
+/// xml_cases/lake_ellipse.xml on the per-component form of its model) as `seiche run` takes it (the
 /// case reader, the compiler, the executor over Plan::groups, symplectic Euler), against the
 /// hand-written C++ of the same equations (bench/native/heat_step.cpp, lake_step.cpp) on the
 /// same store: the same particles in the same cell order, the same neighbour lists and ghosts.
@@ -87,7 +88,10 @@ std::string number_text(double value) {
 }
 
 void build(Scene& s, const CaseSize& size) {
-  const std::string path = std::string(SEICHE_SOURCE_DIR) + "/xml_cases/" + size.case_name + ".xml";
+  // The lake on the per-component form of its model, which lake_step.cpp writes by hand.
+  const std::string path = std::string(SEICHE_SOURCE_DIR) + (size.case_name == "heat_2d"
+                                                                 ? "/xml_cases/heat_2d.xml"
+                                                                 : "/bench/native/lake_ellipse_components.xml");
   s.harness = CaseHarness::load(path, size.overrides, s.error);
   if (!s.harness) return;
   try {

@@ -4,6 +4,7 @@ add_library(seiche_expr
   ast.cpp
   parser.cpp
   sema.cpp
+  tensor_types.cpp
   operators.cpp
   code_builder.cpp
   fold.cpp
@@ -12,6 +13,8 @@ add_library(seiche_expr
   named_expressions.cpp
   wall_images.cpp
   previous_values.cpp
+  lowering_algebra.cpp
+  tensor_ops.cpp
   schedule.cpp
   compiler.cpp
   plan.cpp

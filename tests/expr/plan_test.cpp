@@ -224,7 +224,7 @@ TEST(Plan, RateEquationCreatesARateFieldListedForTheIntegrator) {
 
 TEST(Plan, TimeStepWithAReductionGetsAReductionThenAScalarStage) {
   Model model = make_model({"V", "R", "b"}, {"v"});
-  model.parameters.push_back({"cfl", 0.5, {"0.5", {}}, false});
+  model.parameters.push_back(constant_parameter("cfl", 0.5, "0.5"));
   model.integrator.time_step = {"cfl * min_all(R / (sqrt(g * b) + norm(v)))", {"test.xml", 30, 5}};
   model.groups.push_back(make_group({"d(v)/dt = -g * grad(b)"}));
   const plan::Plan plan = compile_or_fail(model);
@@ -274,8 +274,8 @@ namespace {
 /// and positions.
 Model shallow_water_model() {
   Model model = make_model({"V", "R", "b", "b_previous", "z", "A", "eta"}, {"v"});
-  model.parameters.push_back({"hdx", 1.3, {"1.3", {}}, false});
-  model.parameters.push_back({"n", 0.02, {"0.02", {}}, false});
+  model.parameters.push_back(constant_parameter("hdx", 1.3, "1.3"));
+  model.parameters.push_back(constant_parameter("n", 0.02, "0.02"));
   model.output.fields = {"b", "v", "eta"};
   EquationGroup depth = make_group({"b_previous = b", "b = sum(V_j * W(R_i)) + sum((z_j - z_i) * A_j * W(R_i))",
                                     "A = V / b", "R = 2 * hdx * sqrt(A)"},

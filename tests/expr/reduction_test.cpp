@@ -10,7 +10,7 @@ namespace {
 
 TEST(Reduction, TimeStepAndDiagnosticsMatchDirectComputation) {
   Model model = make_model({"V", "R", "b"}, {"u"});
-  model.parameters.push_back({"cfl", 0.4, {"0.4", {}}, false});
+  model.parameters.push_back(constant_parameter("cfl", 0.4, "0.4"));
   model.integrator.time_step = {"cfl * min_all(R / (sqrt(g * b) + norm(u)))", {"test.xml", 5, 1}};
   model.diagnostics.push_back({"spread", {"max_all(b) - min_all(b) + 0 * t", {"test.xml", 6, 1}}, {}});
   model.diagnostics.push_back({"volume", {"sum_all(V)", {"test.xml", 7, 1}}, {}});

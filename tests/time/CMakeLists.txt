@@ -8,3 +8,4 @@ seiche_add_test(time_wall_image_terms_test SOURCES wall_image_terms_test.cpp LIB
 seiche_add_test(time_previous_value_test SOURCES previous_value_test.cpp LIBS seiche_time seiche_case)
 seiche_add_test(time_lake_rewrite_bitwise_test SOURCES lake_rewrite_bitwise_test.cpp
   LIBS seiche_time seiche_case)
+seiche_add_test(time_tensor_run_test SOURCES tensor_run_test.cpp LIBS seiche_time seiche_case)

@@ -1,11 +1,12 @@
-// The shipped lakes carry workaround fields for what the language now says itself: home_x and
-// home_y (x_j - home_j is a wall image's offset; x_i == home_j tells the own image) and R_old
-// (the previous iterate in the depth group's convergence test). A copy of each case rewritten
-// with image_offset_j, own_image_ij and previous(R) must give bitwise the same run: the same
-// diagnostics.csv bytes and the same final state of every particle.
+// The lake model written with workaround fields (bench/native/shallow_water_2d_components.xml:
+// home_x and home_y, since x_j - home_j is a wall image's offset and x_i == home_j tells the own
+// image; R_old, the previous iterate in the depth group's convergence test) and the same model
+// rewritten with image_offset_j, own_image_ij and previous(R) must give bitwise the same run of
+// a shipped lake case: the same diagnostics.csv bytes and the same final state of every particle.
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <fstream>
 #include <regex>
 #include <string>
 
@@ -24,7 +25,7 @@ std::string replace_all(const std::string& text, const std::string& pattern, con
   return std::regex_replace(text, expression, by);
 }
 
-/// The case without home_x, home_y and R_old, in the terms of the language.
+/// The model without home_x, home_y and R_old, in the terms of the language.
 std::string rewritten(std::string text) {
   text = replace_all(text, R"re( *<field name="(home_x|home_y|R_old)"[^>]*/>\n)re", "", 3);
   text = replace_all(text, R"re( *<initial field="home_[xy]">x\.[xy]</initial>\n)re", "", 2);
@@ -77,10 +78,23 @@ void expect_same_state(const time::Simulation& a, const time::Simulation& b) {
   EXPECT_GE(compared, 10);
 }
 
+/// The shipped case `case_name` on the model text `model`, written to a scratch file.
+std::string case_on_model(const std::string& case_name, const std::string& model, const std::string& label) {
+  const std::string model_file = scratch_folder("lake_rewrite_models") + "_" + label + ".xml";
+  std::ofstream(model_file) << model;
+  std::string text = read_text_file(source_path("xml_cases/" + case_name + ".xml"));
+  const std::string reference = "model=\"shallow_water_2d\"";
+  const std::size_t at = text.find(reference);
+  EXPECT_NE(at, std::string::npos) << case_name;
+  if (at != std::string::npos) text.replace(at, reference.size(), "model=\"" + model_file + "\"");
+  return text;
+}
+
 void expect_bitwise_same_run(const std::string& case_name, const std::string& t_end) {
-  const std::string original = read_text_file(source_path("xml_cases/" + case_name + ".xml"));
-  const Finished before = run(case_name + "_original", original, t_end);
-  const Finished after = run(case_name + "_rewritten", rewritten(original), t_end);
+  const std::string original = read_text_file(source_path("bench/native/shallow_water_2d_components.xml"));
+  const Finished before = run(case_name + "_original", case_on_model(case_name, original, case_name + "_original"), t_end);
+  const Finished after = run(case_name + "_rewritten",
+                             case_on_model(case_name, rewritten(original), case_name + "_rewritten"), t_end);
   ASSERT_TRUE(before.simulation && after.simulation);
   EXPECT_GT(after.simulation->step(), 100u);
   EXPECT_EQ(before.simulation->step(), after.simulation->step());

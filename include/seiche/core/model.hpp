@@ -13,7 +13,17 @@
 
 namespace seiche {
 
-enum class FieldType { Scalar, Vector };
+/// A field's value at a particle: a number, a vector of the case dimension d, or a d x d tensor.
+/// A tensor T is stored row-major: component a d + b holds T[a][b].
+enum class FieldType { Scalar, Vector, Tensor };
+
+/// The number of component arrays of a field: 1, d or d * d.
+int component_count(FieldType type, int dimension);
+/// The name of component `component`: "" for a scalar; "x", "y", "z" for a vector; "xx", "xy",
+/// ... (row, then column) for a tensor.
+std::string component_name(FieldType type, int dimension, int component);
+/// "scalar", "vector" or "tensor", as in the case file.
+const char* field_type_name(FieldType type);
 
 /// Where a parameter's (or an input's) text came from.
 enum class ValueOrigin {
@@ -33,6 +43,15 @@ struct Parameter {
   bool of_model = false;  ///< declared by the model (not one of the case's own)
   std::string doc;
 };
+
+/// A parameter as code (tests, benchmarks) makes one: `name` = `value`, written as its value.
+inline Parameter constant_parameter(const std::string& name, double value, const std::string& text) {
+  Parameter parameter;
+  parameter.name = name;
+  parameter.value = value;
+  parameter.expression.text = text;
+  return parameter;
+}
 
 /// A model's named expression (<input>): every expression of the model and the case may use it
 /// by name, as if its text were written there in parentheses (docs/models.md).
