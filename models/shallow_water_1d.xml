@@ -40,7 +40,6 @@
     <field name="V" doc="water volume per unit width, m^2"/>
     <field name="A" doc="particle length V/b, m"/>
     <field name="R" doc="support radius, m"/>
-    <field name="R_old" doc="previous iterate of R, m"/>
     <field name="S" doc="kernel sum of the particle lengths (1 after calibration)"/>
     <field name="b_target" doc="prescribed initial depth, m"/>
     <field name="gv" type="vector" doc="velocity gradient d(v.x)/dx, 1/s"/>
@@ -81,11 +80,10 @@
     <!-- Depth by summation and support radius R = 2 hdx V/b (capped with a front), iterated
          together (seed eqs 9-10). -->
     <group name="depth" max_iterations="8">
-      <equation field="R_old">R</equation>
       <equation field="b">max(sum(V_j*W(R_i)), b_min)</equation>
       <equation field="A">V/b</equation>
       <equation field="R">front ? min(2*hdx*A, R_cap*R0) : 2*hdx*A</equation>
-      <until><![CDATA[ max_all(abs(R - R_old)/R) < 1e-6 ]]></until>
+      <until><![CDATA[ max_all(abs(R - previous(R))/R) < 1e-6 ]]></until>
     </group>
     <group name="slopes">
       <equation field="eta">b + z</equation>

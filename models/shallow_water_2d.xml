@@ -25,8 +25,8 @@
      At a wall the free surface of an image is its source's, carried on along the wall-normal
      surface slope that the normal momentum balance demands (v.n = 0 at the wall, so
      g d(eta)/dn = tau.n / b): an image at offset d from its source carries
-     eta_source + r(t) k_v |w| (w.d) / (g b_source); without wind that is the plain mirror of
-     trap 3. The ordering term P(S) = sum_j A_j b_ij (S_i + S_j - 2) gradW_ij is the force of the
+     eta_source + tau.d / (g b_source), tau = r(t) k_v |w| w the wind stress (the input
+     wind_stress); without wind that is the plain mirror of trap 3. The ordering term P(S) = sum_j A_j b_ij (S_i + S_j - 2) gradW_ij is the force of the
      potential (1/2) sum_i A_i (S_i - 1)^2 on the kernel sum S_i = sum_j A_j W_ij
      (docs/validation.md, "Lake model"): the calibrated start has S = 1, so the lake at rest
      feels none of it, while a disordered neighbourhood is pushed back to order.
@@ -55,6 +55,7 @@
     <parameter name="speed_limit" doc="a depth-averaged speed above this ends the run as a numerical failure (exit code 3): wind-driven currents in these lakes are 0.1-1 m/s, and a run that has left the physics (too long a time step, no dissipation) reaches several m/s">3</parameter>
     <parameter name="beta" doc="kernel-sum regularisation coefficient (0: off; at 1 the ellipse on a 25 %-jittered lattice is unstable at rest)">3</parameter>
     <input name="bed" doc="bed elevation z(x), positive up, m: evaluated at the start and every step (the particles move over the bed); no default: every case sets it"/>
+    <input name="wind_stress" doc="wind stress over the water density, m^2/s^2, a vector function of t (and x): by default the constant wind (wx, wy) with the drag k_v |w| w (docs/numerics.md, Momentum), ramped up linearly over ramp">min(t/ramp, 1)*k_v*wind_speed*vec(wx, wy)</input>
   </parameters>
   <sph kernel="wendland_c2" radius="R" volume="A" pair="i"/>
   <fields>
@@ -71,17 +72,9 @@
     <field name="nd" doc="number density sum_j W_ij, 1/m^2"/>
     <field name="image0" doc="distance to the own wall image at the start, m (0: none)"/>
     <field name="nd0" doc="number density of the start lattice, 1/m^2"/>
-    <field name="R_old" doc="previous iterate of R, m"/>
     <field name="b_target" doc="still-water depth, m"/>
-    <field name="gvx" type="vector" doc="gradient of v.x, 1/s"/>
-    <field name="gvy" type="vector" doc="gradient of v.y, 1/s"/>
-    <field name="home_x" doc="x.x of the particle; a wall image carries its source's, so x_j.x - home_x_j is the image's offset from its source (0 for a particle), m"/>
-    <field name="home_y" doc="x.y likewise, m"/>
-    <field name="Mxx" doc="kernel-gradient correction matrix M = sum_j A_j gradW_ij (x) (x_j - x_i), xx"/>
-    <field name="Mxy" doc="M, xy"/>
-    <field name="Myx" doc="M, yx"/>
-    <field name="Myy" doc="M, yy"/>
-    <field name="ge" type="vector" doc="uncorrected free-surface gradient sum_j A_j (eta_j - eta_i) gradW_ij, images with their wall-normal extrapolation"/>
+    <field name="gv" type="tensor" doc="velocity gradient grad(v), gv[a][b] = d v_a / d x_b, 1/s"/>
+    <field name="grad_eta" type="vector" doc="free-surface gradient, kernel-gradient corrected, images with their wall-normal extrapolation"/>
   </fields>
   <!-- The initial values of every particle set of the case, before the set's own. -->
   <initial field="z">bed</initial>
@@ -92,8 +85,6 @@
   <initial field="V">b*A</initial>
   <initial field="R0">2*hdx*dx</initial>
   <initial field="R">R0</initial>
-  <initial field="home_x">x.x</initial>
-  <initial field="home_y">x.y</initial>
   <initialise>
     <!-- Kernel-sum bias (docs/numerics.md, trap 2): scale each plan area, with the support radius
          held at R0 = 2 hdx dx, until the kernel sum of the areas is 1 (sum_j A_j W_ij = 1, a
@@ -115,67 +106,60 @@
            the distances at a corner of a box, where there are three): nearer than that, the
            image repels it. On a curved wall lattice points sit as close as 0.02 dx to the wall,
            and the start must feel no repulsion. -->
-      <equation field="image0">sum(((x_i.x - home_x_j)^2 + (x_i.y - home_y_j)^2 == 0)*norm(r_ij))</equation>
+      <equation field="image0">sum(own_image_ij*norm(r_ij))</equation>
     </group>
   </initialise>
   <equations>
     <!-- The bed under each particle where it is now (the particles move over the bed). -->
     <group name="bed">
-      <equation field="home_x">x.x</equation>
-      <equation field="home_y">x.y</equation>
       <equation field="z">bed</equation>
     </group>
     <!-- Depth by summation with the bed correction, and R = R0 sqrt(nd0/nd) between R0 and a
          cap, iterated together (seed eqs 9-10). -->
     <group name="depth" max_iterations="3">
-      <equation field="R_old">R</equation>
       <equation field="nd">sum(W(R_i))</equation>
-      <equation field="b">max(sum(V_j*W(R_i)) + sum((z_j - z_i + min(t/ramp, 1)*k_v*wind_speed*((x_j.x - home_x_j)*wx + (x_j.y - home_y_j)*wy)/(g*b_j))*A_j*W(R_i)), b_min)</equation>
+      <equation field="b">max(sum(V_j*W(R_i)) + sum((z_j - z_i + dot(wind_stress_j, image_offset_j)/(g*b_j))*A_j*W(R_i)), b_min)</equation>
       <equation field="A">V/b</equation>
       <equation field="R">min(max(R0*sqrt(nd0/nd), R0), R_cap*R0)</equation>
       <!-- eta here, not in slopes: every pair sum of slopes reads eta_j, so computing it there
            would split that group into two pair passes. -->
       <equation field="eta">b + z</equation>
-      <until><![CDATA[ max_all(abs(R - R_old)/R) < 1e-4 ]]></until>
+      <until><![CDATA[ max_all(abs(R - previous(R))/R) < 1e-4 ]]></until>
     </group>
-    <!-- The free-surface gradient, kernel-gradient corrected (Bonet & Lok 1999) and written out
-         so that a wall image j can carry its source's eta on along the wall-normal slope
-         r(t) k_v |w| (w . d_j) / (g b_j), d_j = x_j - home_j its offset from its source. -->
+    <!-- The free-surface gradient, kernel-gradient corrected (Bonet & Lok 1999):
+         M^-1 sum_j A_j (eta_j - eta_i) gradW_ij with M = -sum_j A_j gradW_ij (x) r_ij, written
+         out so that a wall image j carries its source's eta on along the wall-normal slope
+         tau . d_j / (g b_j), d_j = image_offset_j its offset from its source. -->
     <group name="slopes">
       <equation field="S">sum(A_j*W(R_i))</equation>
-      <equation field="Mxx">-sum(A_j*gradW(R_i).x*r_ij.x)</equation>
-      <equation field="Mxy">-sum(A_j*gradW(R_i).x*r_ij.y)</equation>
-      <equation field="Myx">-sum(A_j*gradW(R_i).y*r_ij.x)</equation>
-      <equation field="Myy">-sum(A_j*gradW(R_i).y*r_ij.y)</equation>
-      <equation field="ge"><![CDATA[
-        sum(A_j*(eta_j - eta_i
-                 + min(t/ramp, 1)*k_v*wind_speed*((x_j.x - home_x_j)*wx + (x_j.y - home_y_j)*wy)/(g*b_j))
-            *gradW(R_i))
+      <let name="M" doc="kernel-gradient correction matrix, M[a][b] = -sum_j A_j (gradW_ij)_a (r_ij)_b">-sum(A_j*outer(gradW(R_i), r_ij))</let>
+      <equation field="grad_eta"><![CDATA[
+        dot(inverse(M), sum(A_j*(eta_j - eta_i + dot(wind_stress_j, image_offset_j)/(g*b_j))*gradW(R_i)))
       ]]></equation>
-      <equation field="gvx">grad(v.x)</equation>
-      <equation field="gvy">grad(v.y)</equation>
+      <equation field="gv">grad(v)</equation>
     </group>
     <!-- Momentum with the friction semi-implicit: v_new = (v + dt F) / (1 + dt g n^2 |v| / b^(4/3)).
-         F: the corrected free-surface gradient M^-1 ge; the kernel-sum regularisation; the wind;
-         the viscosity.
+         F: the corrected free-surface gradient; the kernel-sum regularisation; the short-range
+         repulsion (against the particle's own wall image only within its start distance image0);
+         the wind; the viscosity, on the jump less the MUSCL half-slopes r_ij . gv r_ij.
          The viscosity is that of dam_break_1d.xml (alpha c_ij h_ij (V_j / b_ij) mu_ij gradW_ij
          on the MUSCL-reconstructed jump). -->
     <group name="momentum">
       <equation field="v"><![CDATA[
         (v + dt*(
-            -g*vec(Myy*ge.x - Mxy*ge.y, Mxx*ge.y - Myx*ge.x)/(Mxx*Myy - Mxy*Myx)
+            -g*grad_eta
             - beta*g*sum(A_j*0.5*(b_i + b_j)*(S_i + S_j - 2)*gradW(R_i))
             + repulsion*g*sum(V_j/(0.5*(V_i + V_j))*0.5*(b_i + b_j)/sqrt(0.5*(A_i + A_j))
-                              *max(1 - norm(r_ij)/(image0_i > 0 && (x_i.x - home_x_j)^2 + (x_i.y - home_y_j)^2 == 0
+                              *max(1 - norm(r_ij)/(image0_i > 0 && own_image_ij
                                                    ? min(image0_i, core*sqrt(0.5*(A_i + A_j)))
                                                    : core*sqrt(0.5*(A_i + A_j))), 0)^2
                               *r_ij/(norm(r_ij) + 1e-9))
-            + min(t/ramp, 1)*k_v*wind_speed*vec(wx, wy)/b
+            + wind_stress/b
             + dissipation*alpha*sum(
                 V_j/(0.5*(b_i + b_j))*0.5*(sqrt(g*b_i) + sqrt(g*b_j))*0.25*(R_i + R_j)
                 *min(dot(v_i - v_j, r_ij)
-                     - muscl*0.5*(minmod(r_ij.x*dot(r_ij, gvx_i) + r_ij.y*dot(r_ij, gvy_i), dot(v_i - v_j, r_ij))
-                                  + minmod(r_ij.x*dot(r_ij, gvx_j) + r_ij.y*dot(r_ij, gvy_j), dot(v_i - v_j, r_ij))), 0)
+                     - muscl*0.5*(minmod(dot(r_ij, dot(gv_i, r_ij)), dot(v_i - v_j, r_ij))
+                                  + minmod(dot(r_ij, dot(gv_j, r_ij)), dot(v_i - v_j, r_ij))), 0)
                 /(dot(r_ij, r_ij) + 0.000625*(R_i + R_j)^2)
                 *gradW(R_i))))
         /(1 + dt*g*n^2*norm(v)/b^(4/3))
