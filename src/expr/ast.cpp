@@ -16,6 +16,15 @@ const char* type_name(ValueType type) {
   return "?";
 }
 
+ValueType value_type(FieldType type) {
+  switch (type) {
+    case FieldType::Scalar: return ValueType::Scalar;
+    case FieldType::Vector: return ValueType::Vector;
+    case FieldType::Tensor: return ValueType::Tensor;
+  }
+  return ValueType::Invalid;
+}
+
 std::string to_string(const Node& node) {
   std::ostringstream out;
   switch (node.kind) {

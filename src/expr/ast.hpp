@@ -15,6 +15,8 @@ namespace seiche::expr {
 /// (row-major when scalarised: component a d + b is T[a][b]).
 enum class ValueType { Scalar, Vector, Tensor, Invalid };
 const char* type_name(ValueType type);  ///< "a scalar", "a vector", "a tensor"
+/// The value type of a field of `type` (a field of the plan or the model).
+ValueType value_type(FieldType type);
 
 /// What a subtree of a pair term depends on: nothing (constants), the particle i, the
 /// neighbour j, or the pair itself (r_ij, W, gradW). Combined with bitwise or.

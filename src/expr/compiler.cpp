@@ -25,15 +25,6 @@ std::string where_text(const SourceLocation& where) {
   return (where.file.empty() ? std::string("line ") : where.file + ":") + std::to_string(where.line);
 }
 
-ValueType value_type(FieldType type) {
-  switch (type) {
-    case FieldType::Scalar: return ValueType::Scalar;
-    case FieldType::Vector: return ValueType::Vector;
-    case FieldType::Tensor: return ValueType::Tensor;
-  }
-  return ValueType::Invalid;
-}
-
 /// One expression of the model on its way through the phases.
 struct Parsed {
   NodePointer root;

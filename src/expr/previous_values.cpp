@@ -7,10 +7,6 @@ namespace seiche::expr {
 
 namespace {
 
-ValueType value_type(FieldType type) {
-  return type == FieldType::Vector ? ValueType::Vector : ValueType::Scalar;
-}
-
 /// A checked Name node that reads `field` (named `text`) at the particle.
 void make_field_read(Node& node, int field, ValueType type, const std::string& text) {
   node.kind = Node::Kind::Name;

@@ -92,7 +92,20 @@ TEST(Let, TheUntilOfItsGroupMayUseIt) {
                                      "      <equation field=\"h\">q</equation>\n");
   text.replace(text.find("<until>1</until>"), 16, "<until>max_all(change) &lt; 1</until>");
   const Compiled compiled = compile(text);
-  EXPECT_TRUE(compiled.plan) << compiled.messages;
+  ASSERT_TRUE(compiled.plan) << compiled.messages;
+  // The copy at the start of each iteration holds all four components.
+  const std::string plan = compiled.plan->describe();
+  bool all_stored = false;
+  std::size_t line_start = 0;
+  while (line_start < plan.size()) {
+    const std::size_t line_end = std::min(plan.find('\n', line_start), plan.size());
+    const std::string line = plan.substr(line_start, line_end - line_start);
+    if (line.find("stores:") != std::string::npos)
+      all_stored = all_stored || (line.find("previous_T.xx") != std::string::npos &&
+                                  line.find("previous_T.yy") != std::string::npos);
+    line_start = line_end + 1;
+  }
+  EXPECT_TRUE(all_stored) << plan;
 }
 
 TEST(Let, AnErrorInsideItPointsIntoItsText) {
@@ -119,6 +132,38 @@ TEST(Let, ANameThatClashesIsRefused) {
   EXPECT_FALSE(twice.model);
   EXPECT_NE(twice.diagnostics.format_all().find("already has a <let> 's'"), std::string::npos)
       << twice.diagnostics.format_all();
+}
+
+TEST(PreviousOfATensorField, IsATensor) {
+  const std::string text =
+      "<case dimension=\"2\">\n"
+      "  <domain lower=\"0, 0\" upper=\"10, 10\"/>\n"
+      "  <fields> <field name=\"T\" type=\"tensor\"/> <field name=\"h\"/> </fields>\n"
+      "  <particles name=\"p\" spacing=\"1\"> <box lower=\"0, 0\" upper=\"10, 10\"/> </particles>\n"
+      "  <equations>\n"
+      "    <group name=\"iterate\" max_iterations=\"3\">\n"
+      "      <equation field=\"T\">0.5*(T + outer(x, x))</equation>\n"
+      "      <equation field=\"h\">trace(previous(T))</equation>\n"
+      "      <until>max_all(norm(T - previous(T))) &lt; 1e-3</until>\n"
+      "    </group>\n"
+      "  </equations>\n"
+      "  <integrator end_time=\"1\"><time_step>0.1</time_step></integrator>\n"
+      "</case>\n";
+  const Compiled compiled = compile(text);
+  ASSERT_TRUE(compiled.plan) << compiled.messages;
+  // The copy at the start of each iteration holds all four components.
+  const std::string plan = compiled.plan->describe();
+  bool all_stored = false;
+  std::size_t line_start = 0;
+  while (line_start < plan.size()) {
+    const std::size_t line_end = std::min(plan.find('\n', line_start), plan.size());
+    const std::string line = plan.substr(line_start, line_end - line_start);
+    if (line.find("stores:") != std::string::npos)
+      all_stored = all_stored || (line.find("previous_T.xx") != std::string::npos &&
+                                  line.find("previous_T.yy") != std::string::npos);
+    line_start = line_end + 1;
+  }
+  EXPECT_TRUE(all_stored) << plan;
 }
 
 }  // namespace
