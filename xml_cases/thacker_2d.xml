@@ -25,9 +25,9 @@
        positions   dx/dt = v                      (symplectic Euler, seed eq. 16)
      No walls: the particles carry the shoreline. With the plain difference the shoreline
      particles feel only part of the surface slope (their kernel is cut off), and a lone particle
-     none, so about 4 % of them, thin (depth below 1 % of h0), detached and ran up the bowl, 8 m
-     out (numerics.md trap 4, in 2D; docs/validation.md); now none goes beyond about 1.6 m of the
-     bowl's centre (the exact shoreline reaches 1.5 m). The domain keeps a wide margin: a
+     none, so about 4 % of them, thin (depth below 1 % of h0), detach and run up the bowl, 8 m
+     out (numerics.md trap 4, in 2D; docs/validation.md); with the corrected gradient none goes
+     beyond about 1.6 m of the bowl's centre (the exact shoreline reaches 1.5 m). The domain keeps a wide margin: a
      particle outside it ends the run, and a rare thin particle is still kicked out in variants of
      the case (to 1.8 m at cfl = 0.6, to 9 m without the viscosity).
      Run: seiche run xml_cases/thacker_2d.xml -->

@@ -100,9 +100,9 @@ const RunResult& jittered_lake_run() {
                   "jittered_rest_" + kMode);
 }
 
-// Session 1 kept these disabled: the jittered fill put particles outside the wall (fixed, pinned by
-// JitteredFill.*), and the model let the disorder grow into currents (fixed in session 2 by the
-// kernel-sum regularisation of the lake cases, docs/validation.md "Lake model").
+// The jittered lake at rest needs a fill that keeps every particle inside the wall (pinned by
+// JitteredFill.*) and the lake model's kernel-sum regularisation, without which the disorder grows
+// into currents (docs/validation.md, "Lake model").
 TEST(STRESS_SUITE(StressLakeAtRest), JitteredLatticeStaysFiniteInsideAndGainsNoEnergy) {
   check_run(jittered_lake_run(), "lake_at_rest_jittered", elliptic_basin(), kGravity, true,
             "lake_at_rest jitter 0.25 " + kMode);

@@ -1,4 +1,4 @@
-// Pins the fault the jittered lake at rest ran into (docs/stability.md, "Jittered lake at
+// Pins what the jittered lake at rest needs of the fill (docs/stability.md, "Jittered lake at
 // rest"): a lattice fill jittered by 25 % of dx must still put every particle inside the shape
 // it fills, here an ellipse that is also the wall (tests/stress/cases/jittered_ellipse_fill.xml).
 // Frame 0 is the fill as placed, before any step could confine it.
@@ -13,8 +13,8 @@ namespace {
 
 using namespace seiche::stress_test;
 
-// Disabled while the fault stands (today 7 of 1104 particles start outside, up to 0.8 % of the
-// semi-axes beyond the wall); enable it with the fix in src/case/lattice.cpp.
+// A jitter that may leave the shape puts 7 of the 1104 particles outside the wall (up to 0.8 % of
+// the semi-axes beyond it); src/case/lattice.cpp keeps every jittered point inside its shape.
 TEST(JitteredFill, EveryParticleStartsInsideTheShapeItFills) {
   const std::string path =
       std::string(SEICHE_SOURCE_DIR) + "/tests/stress/cases/jittered_ellipse_fill.xml";
