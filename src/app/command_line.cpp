@@ -13,6 +13,8 @@ namespace {
 const std::vector<std::string> kRunOptions = {"-o", "--output", "--set", "--threads", "--end-time",
                                               "--max-steps", "--restart", "--quiet"};
 const std::vector<std::string> kCheckOptions = {"--set"};
+/// The most threads --threads accepts.
+constexpr std::int64_t kMaxThreads = 4096;
 
 bool parse_integer(const std::string& text, std::int64_t& value) {
   const char* end = text.data() + text.size();
@@ -112,8 +114,9 @@ ParsedCommandLine parse_command_line(const std::vector<std::string>& arguments) 
       line.sets.emplace_back(value.substr(0, equals), value.substr(equals + 1));
     } else if (option == "--threads") {
       std::int64_t threads = 0;
-      if (!parse_integer(value, threads) || threads < 1 || threads > 4096)
-        return failure("'--threads " + value + "': expected a whole number of threads, 1 or more");
+      if (!parse_integer(value, threads) || threads < 1 || threads > kMaxThreads)
+        return failure("'--threads " + value + "': expected a whole number of threads from 1 to " +
+                       std::to_string(kMaxThreads));
       line.threads = static_cast<int>(threads);
     } else if (option == "--end-time") {
       double end_time = 0.0;

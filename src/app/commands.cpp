@@ -5,10 +5,7 @@
 
 #include <cstdio>
 #include <exception>
-#include <fstream>
-#include <iostream>
 #include <optional>
-#include <sstream>
 
 #include "seiche/app/progress.hpp"
 #include "seiche/case/case_reader.hpp"
@@ -27,14 +24,6 @@ void print_diagnostics(const DiagnosticSink& diagnostics) {
   std::fflush(stderr);
 }
 
-std::optional<std::string> read_text(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return std::nullopt;
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
 struct CompiledCase {
   Model model;
   plan::Plan plan;
@@ -44,21 +33,24 @@ struct CompiledCase {
 /// Reads, validates and compiles the case; prints every diagnostic (warnings too).
 std::optional<CompiledCase> compile_case(const CommandLine& line) {
   DiagnosticSink diagnostics;
-  const std::optional<std::string> text = read_text(line.case_file);
+  std::string reason;
+  const std::optional<std::string> text = read_text_file(line.case_file, reason);
   if (!text) {
-    diagnostics.error({line.case_file, 0, 0}, "cannot read the case file");
+    diagnostics.error({line.case_file, 0, 0}, "cannot read the case file: " + reason);
     print_diagnostics(diagnostics);
     return std::nullopt;
   }
   CaseOverrides overrides{line.sets};
-  std::optional<Model> model = read_case(line.case_file, overrides, diagnostics);
+  // The text read here is the text validated and hashed: one read of the file.
+  std::optional<Model> model = read_case_text(*text, line.case_file, overrides, diagnostics);
   std::optional<plan::Plan> plan;
   if (model) plan = expr::compile_model(*model, diagnostics);
   print_diagnostics(diagnostics);
   if (!model || !plan) return std::nullopt;
   // The hash covers the model file too: a checkpoint of another model's run is refused.
   std::string hashed = *text;
-  if (!model->model_source.file.empty()) hashed += read_text(model->model_source.file).value_or("");
+  if (!model->model_source.file.empty())
+    hashed += read_text_file(model->model_source.file, reason).value_or("");
   return CompiledCase{std::move(*model), std::move(*plan), case_hash(hashed, overrides)};
 }
 
@@ -108,6 +100,10 @@ int run_command(const CommandLine& line, const std::string& invocation) {
   const std::string collection = simulation->output().collection_path();
   if (result.status == time::RunStatus::NumericalFailure) {
     std::fprintf(stderr, "%s: error: %s\n", line.case_file.c_str(), result.message.c_str());
+    if (result.last_checkpoint.empty()) {
+      std::fprintf(stderr, "%s: note: no frame or checkpoint was written\n", line.case_file.c_str());
+      return kNumericalFailure;
+    }
     std::fprintf(stderr, "%s: note: the last good state (t = %.10g, step %llu) is in %s and %s\n",
                  line.case_file.c_str(), result.time,
                  static_cast<unsigned long long>(result.step), collection.c_str(),

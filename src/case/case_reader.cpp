@@ -4,9 +4,11 @@
 
 #include <tinyxml2.h>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
-#include <fstream>
 #include <sstream>
 
 #include "merge_model.hpp"
@@ -87,6 +89,12 @@ const Element* parse_root(tinyxml2::XMLDocument& document, const std::string& te
                           (root ? root->Name() : "") + ">");
     return nullptr;
   }
+  if (const Element* second = root->NextSiblingElement()) {
+    diagnostics.error({file_name, second->GetLineNum(), 0},
+                      "a second root element <" + std::string(second->Name()) + "> after </" +
+                          root_name + ">; a file holds one <" + root_name + ">");
+    return nullptr;
+  }
   return root;
 }
 
@@ -117,10 +125,13 @@ bool load_model(const Element* case_root, const std::string& case_file, CaseCont
   DiagnosticSink& diagnostics = context.diagnostics();
   diagnostics.note_inclusion(loaded.source.file,
                              "used by " + case_file + ":" + std::to_string(loaded.source.used_at.line));
-  std::ifstream file(loaded.source.file, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  loaded.text = text.str();
+  std::string reason;
+  std::optional<std::string> text = read_text_file(loaded.source.file, reason);
+  if (!text) {
+    context.error_at_attribute(case_root, "model", "cannot read " + loaded.label() + ": " + reason);
+    return false;
+  }
+  loaded.text = std::move(*text);
   loaded.root = parse_root(loaded.document, loaded.text, loaded.source.file, "model", diagnostics);
   if (loaded.root == nullptr) return false;
   loaded.map = std::make_unique<case_reader::XmlSourceMap>(loaded.source.file, loaded.text);
@@ -203,6 +214,7 @@ std::optional<Model> read_case_text(const std::string& text, const std::string& 
   case_reader::read_boundaries(root, context, model);
   case_reader::read_groups(root, context, model);
   case_reader::read_integrator_and_output(root, context, model);
+  case_reader::check_assignments_of_advanced_fields(context, model);
   case_reader::read_limits(root, context, model);
   if (diagnostics.error_count() > errors_before) return std::nullopt;
 
@@ -212,18 +224,32 @@ std::optional<Model> read_case_text(const std::string& text, const std::string& 
   return model;
 }
 
-std::optional<Model> read_case(const std::string& path, const CaseOverrides& overrides,
-                               DiagnosticSink& diagnostics) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) {
-    std::error_code error;
-    const bool exists = std::filesystem::exists(path, error);
-    diagnostics.error({path, 0, 0}, exists ? "cannot read the case file" : "no such case file");
+std::optional<std::string> read_text_file(const std::string& path, std::string& reason) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) {
+    reason = std::strerror(errno);
     return std::nullopt;
   }
-  std::ostringstream text;
-  text << file.rdbuf();
-  return read_case_text(text.str(), path, overrides, diagnostics);
+  std::string text;
+  char buffer[65536];
+  std::size_t got = 0;
+  while ((got = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, got);
+  const bool failed = std::ferror(file) != 0;
+  if (failed) reason = std::strerror(errno);  // e.g. EISDIR: a folder opens, but does not read
+  std::fclose(file);
+  if (failed) return std::nullopt;
+  return text;
+}
+
+std::optional<Model> read_case(const std::string& path, const CaseOverrides& overrides,
+                               DiagnosticSink& diagnostics) {
+  std::string reason;
+  const std::optional<std::string> text = read_text_file(path, reason);
+  if (!text) {
+    diagnostics.error({path, 0, 0}, "cannot read the case file: " + reason);
+    return std::nullopt;
+  }
+  return read_case_text(*text, path, overrides, diagnostics);
 }
 
 }  // namespace seiche

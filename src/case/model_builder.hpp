@@ -22,6 +22,9 @@ std::optional<Shape> read_shape(const Element* owner, CaseContext& context, cons
 void read_boundaries(const Element* root, CaseContext& context, Model& model);
 /// <initialise> and <equations> groups (read_groups.cpp).
 void read_groups(const Element* root, CaseContext& context, Model& model);
+/// Under scheme 'heun', no <equation> of <equations> may assign a field that has a <rate>
+/// (read_groups.cpp); needs the groups and the integrator read.
+void check_assignments_of_advanced_fields(CaseContext& context, const Model& model);
 /// <integrator>, <output>, <probe>, <transect>, <diagnostic> (read_output.cpp).
 void read_integrator_and_output(const Element* root, CaseContext& context, Model& model);
 /// <limit>: bounds on fields, checked after every step (read_limits.cpp).

@@ -31,6 +31,31 @@ void read_let(const Element* item, CaseContext& context, const Model& model, Equ
   group.lets.push_back(std::move(let));
 }
 
+/// A group gives a field at most one <rate>, and no <equation> after it: the integrator applies
+/// the rate once the group has run, after every equation, so a second rate would be lost and a
+/// later assignment would not be the field's value. Returns false (reported) for such an item.
+bool check_against_rates(const Element* item, const Equation& equation, const std::string& group,
+                         std::map<std::string, const Element*>& rate_of, CaseContext& context) {
+  const auto found = rate_of.find(equation.field);
+  if (found == rate_of.end()) {
+    if (equation.is_rate) rate_of.emplace(equation.field, item);
+    return true;
+  }
+  const std::string first_line = std::to_string(context.where(found->second).line);
+  if (equation.is_rate)
+    context.error(item, "a second <rate> for '" + equation.field + "' in group '" + group +
+                            "' (the first is on line " + first_line +
+                            "); a group gives a field one rate: write their sum in one <rate>");
+  else
+    context.error(item, "an <equation> for '" + equation.field + "' after its <rate> (line " +
+                            first_line + ") in group '" + group +
+                            "': the rate is applied after all the group's equations, so the "
+                            "assignment would not be the value of '" +
+                            equation.field + "'; to assign after the advance, put the <equation> "
+                            "in a later group");
+  return false;
+}
+
 void read_section(const Element* section, bool runs_every_step, CaseContext& context, Model& model,
                   std::vector<EquationGroup>& groups) {
   std::map<std::string, const Element*> first;
@@ -62,6 +87,7 @@ void read_section(const Element* section, bool runs_every_step, CaseContext& con
     if (const auto cap = context.integer(element, "max_iterations")) {
       group.max_iterations = static_cast<int>(std::min<long long>(*cap, 1000000000LL));
     }
+    std::map<std::string, const Element*> rate_of;  // field -> its <rate> in this group
     for (const Element* item = element->FirstChildElement(); item; item = item->NextSiblingElement()) {
       const std::string kind = item->Name();
       if (kind == "until") {
@@ -86,6 +112,7 @@ void read_section(const Element* section, bool runs_every_step, CaseContext& con
       if (!equation.field.empty() &&
           !check_field_name(equation.field, item, "field", true, context, model))
         continue;
+      if (!check_against_rates(item, equation, group.name, rate_of, context)) continue;
       group.equations.push_back(std::move(equation));
     }
     const bool has_items = child(element, "equation") || child(element, "rate");
@@ -111,6 +138,26 @@ void read_groups(const Element* root, CaseContext& context, Model& model) {
     read_section(section, false, context, model, model.initial_groups);
   if (const Element* section = child(root, "equations"))
     read_section(section, true, context, model, model.groups);
+}
+
+void check_assignments_of_advanced_fields(CaseContext& context, const Model& model) {
+  if (model.integrator.scheme != "heun") return;
+  std::map<std::string, const Equation*> rate_of;  // field -> its first <rate>
+  for (const EquationGroup& group : model.groups)
+    for (const Equation& equation : group.equations)
+      if (equation.is_rate) rate_of.emplace(equation.field, &equation);
+  for (const EquationGroup& group : model.groups)
+    for (const Equation& equation : group.equations) {
+      const auto rate = rate_of.find(equation.field);
+      if (equation.is_rate || rate == rate_of.end()) continue;
+      context.diagnostics().error(
+          equation.where,
+          "an <equation> for '" + equation.field + "', which has a <rate> (line " +
+              std::to_string(rate->second->where.line) +
+              "): scheme 'heun' ends the step with the mean of the value before the step and its "
+              "second stage, so the assignment would not be what '" + equation.field +
+              "' becomes; use scheme 'symplectic_euler', or assign another field");
+    }
 }
 
 }  // namespace seiche::case_reader

@@ -171,6 +171,12 @@ void read_boundaries(const Element* root, CaseContext& context, Model& model) {
       boundary.kind = Boundary::Kind::Wall;
       const std::optional<Shape> shape = read_shape(element, context, model);
       if (!shape) continue;
+      if (shape->kind == Shape::Kind::Ellipse && context.dimension != 2) {
+        context.error(element, "an <ellipse> wall needs a 2D case (this one is " +
+                                   std::to_string(context.dimension) +
+                                   "D); in 1D and 3D a wall is a <box>");
+        continue;
+      }
       boundary.shape = *shape;
     } else if (kind == "periodic" || kind == "mirror") {
       boundary.kind = kind == "periodic" ? Boundary::Kind::Periodic : Boundary::Kind::Mirror;

@@ -124,8 +124,8 @@ std::vector<ElementSchema> make_elements() {
       {"boundaries", {"case"}, Occurs::Optional, "", Content::Empty,
        "Solid walls and periodic or mirror axes of the domain.", {}},
       {"wall", {"boundaries"}, Occurs::Many, "", Content::Empty,
-       "A solid wall following a box or an ellipse: particles are kept inside it and mirrored "
-       "across it.",
+       "A solid wall following a box or (2D only) an ellipse: particles are kept inside it and "
+       "mirrored across it.",
        {}},
       {"periodic", {"boundaries"}, Occurs::Many, "", Content::Empty,
        "The domain is periodic along an axis.",

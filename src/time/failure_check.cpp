@@ -128,11 +128,12 @@ std::optional<NumericalFailure> find_numerical_failure(const ParticleStore& stor
   return std::nullopt;
 }
 
-std::string describe(const NumericalFailure& failure, std::uint64_t step, double time,
-                     int dimension) {
+namespace {
+
+/// "field 'v' is not finite at particle id 7, position (1, 2)".
+std::string describe_particle(const NumericalFailure& failure, int dimension) {
   std::ostringstream text;
   text.precision(10);
-  text << "numerical failure at step " << step << ", t = " << time << ": ";
   if (failure.field == "x" && failure.what == "left the domain")
     text << "field 'x': particle id " << failure.particle_id << " left the domain";
   else
@@ -142,6 +143,22 @@ std::string describe(const NumericalFailure& failure, std::uint64_t step, double
   for (int a = 0; a < dimension; ++a) text << (a ? ", " : "") << failure.position[a];
   text << ")";
   return text.str();
+}
+
+}  // namespace
+
+std::string describe(const NumericalFailure& failure, std::uint64_t step, double time,
+                     int dimension) {
+  std::ostringstream text;
+  text.precision(10);
+  text << "numerical failure at step " << step << ", t = " << time << ": "
+       << describe_particle(failure, dimension);
+  return text.str();
+}
+
+std::string describe_initial(const NumericalFailure& failure, int dimension) {
+  return "numerical failure in the initial state (t = 0, after the initial values and the "
+         "<initialise> groups): " + describe_particle(failure, dimension);
 }
 
 }  // namespace seiche::time

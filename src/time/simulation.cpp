@@ -26,6 +26,16 @@ std::string number_text(double value) {
   return text.str();
 }
 
+/// Why a requested time step cannot be taken: not a number, infinite, negative, or collapsed.
+std::string unusable_step(double requested, double end_time) {
+  const std::string source = "the time step (the value of <time_step>) is ";
+  if (std::isnan(requested)) return source + "nan: not a number";
+  if (std::isinf(requested)) return source + (requested > 0 ? "infinite" : "-inf");
+  if (requested < 0.0) return source + "negative: " + number_text(requested);
+  return "the time step collapsed to " + number_text(requested) + " (below 1e-12 of the end time " +
+         number_text(end_time) + ")";
+}
+
 }  // namespace
 
 const char* describe(RunStatus status) {
@@ -86,6 +96,12 @@ bool Simulation::set_up(DiagnosticSink& diagnostics) {
     diagnostics.error(settings.where, "the integrator needs a time_step expression or max_dt");
   if (!(settings.end_time > 0.0))
     diagnostics.error(settings.where, "the integrator's end_time must be positive");
+  else if (options_.stop_time > settings.end_time)
+    diagnostics.error({"command line", 0, 0},
+                      "--end-time " + number_text(options_.stop_time) + " is after the case's end "
+                      "time " + number_text(settings.end_time) + " (end_time of <integrator>, " +
+                          settings.where.file + ":" + std::to_string(settings.where.line) +
+                          "); a run stops at its end time");
 
   std::optional<io::Checkpoint> checkpoint;
   const bool restart = !options_.restart_file.empty();
@@ -217,9 +233,22 @@ std::optional<double> Simulation::requested_step(std::string& problem) {
   if (std::isfinite(requested) && requested > kCollapsedStepFraction * model_.integrator.end_time)
     return requested;
   problem = "numerical failure at step " + std::to_string(step_ + 1) + ", t = " +
-            number_text(time_) + ": the time step collapsed to " + number_text(requested) +
-            " (below 1e-12 of the end time " + number_text(model_.integrator.end_time) + ")";
+            number_text(time_) + ": " + unusable_step(requested, model_.integrator.end_time);
   return std::nullopt;
+}
+
+std::optional<NumericalFailure> Simulation::find_initial_failure() const {
+  std::vector<FieldId> fields = state_fields_;
+  for (const ParticleSet& set : model_.particle_sets)
+    for (const Equation& initial : set.initial_values) {
+      const FieldId id = field(initial.field);
+      if (id >= 0 && std::find(fields.begin(), fields.end(), id) == fields.end()) fields.push_back(id);
+    }
+  // A limit on a field the steps compute (no rate, no initial value) holds from step 1 on.
+  std::vector<FieldBound> limits;
+  for (const FieldBound& limit : limits_)
+    if (std::find(fields.begin(), fields.end(), limit.field) != fields.end()) limits.push_back(limit);
+  return find_numerical_failure(*store_, fields, model_.domain_lower, model_.domain_upper, limits);
 }
 
 void Simulation::write_frame(RunObserver* observer) {
@@ -243,7 +272,16 @@ std::string Simulation::write_checkpoint() {
 RunResult Simulation::run(RunObserver* observer) {
   RunResult result;
   const bool restarted = !options_.restart_file.empty();
-  if (!restarted) write_frame(observer);
+  if (!restarted) {
+    if (const std::optional<NumericalFailure> failure = find_initial_failure()) {
+      result.status = RunStatus::NumericalFailure;
+      result.message = describe_initial(*failure, model_.dimension);
+      log("error: " + result.message);
+      log("no frame or checkpoint written: there is no good state to write");
+      return result;
+    }
+    write_frame(observer);
+  }
   std::int64_t steps_taken = 0;
   std::uint64_t last_checkpoint_step = static_cast<std::uint64_t>(-1);
   const int checkpoint_every = model_.output.checkpoint_every;

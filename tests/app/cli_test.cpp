@@ -108,6 +108,53 @@ TEST(Cli, InvalidCaseExitsTwoWithFileLineErrorAndCreatesNoOutputFolder) {
   EXPECT_EQ(written_entries(where), 0u);
 }
 
+TEST(Cli, ACaseFileThatCannotBeReadGivesTheSystemsReason) {
+  const std::string where = scratch("unreadable_case");
+  fs::create_directories(where + "/folder.xml");
+  for (const std::string& command : {"run", "check"}) {
+    const Outcome missing = run_seiche(where, command + " no_such_case.xml");
+    EXPECT_EQ(missing.exit_code, 2);
+    EXPECT_EQ(missing.err, "no_such_case.xml: error: cannot read the case file: No such file or directory\n");
+    const Outcome folder = run_seiche(where, command + " folder.xml");
+    EXPECT_EQ(folder.exit_code, 2);
+    EXPECT_EQ(folder.err, "folder.xml: error: cannot read the case file: Is a directory\n");
+  }
+  EXPECT_EQ(written_entries(where), 1u);  // folder.xml itself
+}
+
+TEST(Cli, EndTimeBeyondTheCasesEndTimeExitsTwoAndSaysTheCasesEndTime) {
+  const std::string where = scratch("end_time_beyond");
+  const Outcome outcome = run_seiche(where, "run '" + kOscillator + "' --end-time 100");
+  EXPECT_EQ(outcome.exit_code, 2);
+  // The case's end time is one period, 2 pi / 1.3 s.
+  EXPECT_NE(outcome.err.find("command line: error: --end-time 100 is after the case's end time "
+                             "4.833219467 (end_time of <integrator>, " + kOscillator + ":25)"),
+            std::string::npos) << outcome.err;
+  EXPECT_EQ(written_entries(where), 0u);
+  // The case's own end time is allowed.
+  EXPECT_EQ(run_seiche(where, "run '" + kOscillator + "' --end-time 4.833219467 --quiet").exit_code, 0);
+}
+
+TEST(Cli, NonFiniteInitialValueExitsThreeAtTimeZeroAndWritesNoFrame) {
+  const std::string where = scratch("nonfinite_initial");
+  std::string text = slurp(kOscillator);
+  // x0 = -1: the one particle sits at x = -1, where sqrt(x.x) is not a number.
+  text.insert(text.find("  </particles>"), "    <initial field=\"v\">vec(sqrt(x.x))</initial>\n");
+  std::ofstream(where + "/nan.xml") << text;
+  const Outcome outcome = run_seiche(where, "run nan.xml --set x0=-1 --quiet");
+  EXPECT_EQ(outcome.exit_code, 3) << outcome.err;
+  EXPECT_NE(outcome.err.find("nan.xml: error: numerical failure in the initial state (t = 0, after the "
+                             "initial values and the <initialise> groups): field 'v' is not finite at "
+                             "particle id 0, position (-1)"),
+            std::string::npos) << outcome.err;
+  EXPECT_NE(outcome.err.find("nan.xml: note: no frame or checkpoint was written"), std::string::npos)
+      << outcome.err;
+  std::vector<std::string> written;
+  for (const auto& entry : fs::recursive_directory_iterator(where + "/out"))
+    if (entry.is_regular_file()) written.push_back(entry.path().filename().string());
+  EXPECT_EQ(written, std::vector<std::string>{"run.log"});
+}
+
 TEST(Cli, CaseTooLargeForMemoryExitsTwoBeforeAllocating) {
   const std::string where = scratch("too_large");
   // 1.4e12 particles: refused from the estimate, before any allocation or output folder.

@@ -2,6 +2,8 @@
 // the expected message at the expected line (the first error's line; 0 = the command line).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "case_test_support.hpp"
 
 namespace seiche::case_test {
@@ -141,6 +143,20 @@ const std::vector<BadCase>& bad_cases() {
        {{"dimension=\"2\"", "dimension=\"1\""}, {"\"0, 0\" upper=\"L, L\"/>\n  <fields>", "\"0\" upper=\"L\"/>\n  <fields>"},
         {"spacing=\"dx\"", "spacing=\"dx\" lattice=\"hexagonal\""}, {box_line, "    <box lower=\"0\" upper=\"L\"/>\n"}},
        {}, "a hexagonal lattice needs a 2D case", 11},
+      {"EllipseWallIn3D",
+       {{"dimension=\"2\"", "dimension=\"3\""},
+        {"\"0, 0\" upper=\"L, L\"/>\n  <fields>", "\"0, 0, 0\" upper=\"L, L, L\"/>\n  <fields>"},
+        {box_line, "    <box lower=\"0, 0, 0\" upper=\"L, L, L\"/>\n"},
+        {"  <equations>\n", "  <boundaries>\n    <wall>\n      <ellipse centre=\"50, 50, 50\" semi_axes=\"40, 40, 40\"/>\n"
+                             "    </wall>\n  </boundaries>\n  <equations>\n"}},
+       {}, "an <ellipse> wall needs a 2D case (this one is 3D)", 16},
+      {"TwoRatesForOneFieldInAGroup", {{"      <rate field=\"x\">v</rate>\n", "      <rate field=\"x\">v</rate>\n      <rate field=\"x\">2*v</rate>\n"}},
+       {}, "a second <rate> for 'x' in group 'move' (the first is on line 17)", 18},
+      {"EquationAfterTheRateOfItsField",
+       {{"      <rate field=\"x\">v</rate>\n", "      <rate field=\"x\">v</rate>\n      <equation field=\"x\">x</equation>\n"}},
+       {}, "an <equation> for 'x' after its <rate> (line 17) in group 'move'", 18},
+      {"SecondRootElement", {{"</case>\n", "</case>\n<case dimension=\"2\"/>\n"}}, {},
+       "a second root element <case> after </case>", 25},
       {"OverrideWithBadExpression", {}, {{"dx", "1/0"}}, "parameter 'dx': the value is not finite (inf; a division by zero", 1},
   };
   return table;
@@ -174,6 +190,24 @@ TEST(CaseReaderBaseCase, IsValid) {
   const ReadResult result = read_text(base_case());
   EXPECT_TRUE(result.model.has_value()) << result.diagnostics.format_all();
   EXPECT_FALSE(result.diagnostics.has_errors());
+}
+
+/// The one error of reading the case file at `path`.
+std::string read_error(const std::string& path) {
+  DiagnosticSink diagnostics;
+  EXPECT_FALSE(read_case(path, {}, diagnostics).has_value());
+  EXPECT_EQ(diagnostics.error_count(), 1) << diagnostics.format_all();
+  return diagnostics.format_all();
+}
+
+TEST(CaseReaderFile, AMissingFileOrAFolderGivesTheSystemsReason) {
+  const std::filesystem::path folder = std::filesystem::path(SEICHE_BINARY_DIR) / "test_scratch" / "case_file_reasons";
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder / "a_folder.xml");
+  const std::string missing = (folder / "missing.xml").string();
+  EXPECT_EQ(read_error(missing), missing + ": error: cannot read the case file: No such file or directory\n");
+  const std::string directory = (folder / "a_folder.xml").string();
+  EXPECT_EQ(read_error(directory), directory + ": error: cannot read the case file: Is a directory\n");
 }
 
 TEST(CaseReaderErrors, AreAllCollectedBeforeStopping) {

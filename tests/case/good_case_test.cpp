@@ -250,7 +250,8 @@ TEST(CaseReaderGoodCase, ReadsFromFileAndNamesModelAfterStem) {
 
   DiagnosticSink missing;
   EXPECT_FALSE(read_case(path + ".absent", {}, missing).has_value());
-  EXPECT_NE(missing.format_all().find("no such case file"), std::string::npos);
+  EXPECT_NE(missing.format_all().find("cannot read the case file: No such file or directory"),
+            std::string::npos) << missing.format_all();
 }
 
 TEST(CaseReaderGoodCase, DocumentationExampleReads) {

@@ -1,6 +1,7 @@
 // Model files (docs/models.md): a model used by several cases, <set> versus a case's own
 // <parameter>, inputs, the search order, and errors reported through the include chain.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -261,6 +262,30 @@ TEST_F(ModelFiles, AMissingModelListsThePlacesTried) {
   EXPECT_NE(all.find("error: model 'no_such_model' not found (looked for "), std::string::npos) << all;
   EXPECT_NE(all.find("no_such_model.xml"), std::string::npos) << all;  // the case's folder
   EXPECT_NE(all.find("models/no_such_model.xml"), std::string::npos) << all;  // the source tree's
+}
+
+TEST_F(ModelFiles, ASecondRootElementInTheModelIsAnError) {
+  write("m.xml", kModel + "<model dimension=\"2\"/>\n");
+  const std::string path = write("c.xml", case_text("m", "    <set name=\"dx\">1</set>\n"));
+  DiagnosticSink diagnostics;
+  EXPECT_FALSE(read(path, diagnostics));
+  const std::string all = diagnostics.format_all();
+  EXPECT_NE(all.find("m.xml:24: error: a second root element <model> after </model>; a file holds one <model>"),
+            std::string::npos) << all;
+}
+
+TEST_F(ModelFiles, AnUnreadableModelGivesTheSystemsReason) {
+  if (geteuid() == 0) GTEST_SKIP() << "root reads a file without read permission";
+  const std::string model_path = write("m.xml", kModel);
+  fs::permissions(model_path, fs::perms::none);
+  const std::string path = write("c.xml", case_text("m", "    <set name=\"dx\">1</set>\n"));
+  DiagnosticSink diagnostics;
+  EXPECT_FALSE(read(path, diagnostics));
+  const std::string all = diagnostics.format_all();
+  EXPECT_NE(all.find(path + ":1:"), std::string::npos) << all;
+  EXPECT_NE(all.find("error: cannot read model 'm' ("), std::string::npos) << all;
+  EXPECT_NE(all.find("): Permission denied"), std::string::npos) << all;
+  fs::permissions(model_path, fs::perms::owner_all);
 }
 
 TEST_F(ModelFiles, PhysicsInACaseThatUsesAModelIsAnError) {

@@ -144,6 +144,29 @@ const std::vector<BadInput>& bad_inputs() {
        {"bad.xml:26: error: attribute 'min' of <limit> is 2, not below its 'max' 1", "^ column 25"}},
       {"LimitDivisionByZero", {{"</case>", "  <limit field=\"v\" max=\"1/(k-2)\"/>\n</case>"}}, "",
        {"bad.xml:26: error: attribute 'max' of <limit>: the value is not finite (inf;", "^ column 25"}},
+      // Input that would otherwise run and do something other than what it says.
+      {"EllipseWallIn1D",
+       {{"  <equations>\n",
+         "  <boundaries>\n    <wall> <ellipse centre=\"0\" semi_axes=\"0.8\"/> </wall>\n  </boundaries>\n  <equations>\n"}},
+       "", {"bad.xml:18: error: an <ellipse> wall needs a 2D case (this one is 1D); in 1D and 3D a wall is a <box>"}},
+      {"TwoRatesForOneField", {{"      <rate field=\"q\">-k * q</rate>\n",
+                                "      <rate field=\"q\">-k * q</rate>\n      <rate field=\"q\">q</rate>\n"}},
+       "", {"bad.xml:20: error: a second <rate> for 'q' in group 'decay' (the first is on line 19); a group gives "
+            "a field one rate: write their sum in one <rate>"}},
+      {"EquationAfterTheRateOfItsField",
+       {{"      <rate field=\"q\">-k * q</rate>\n",
+         "      <rate field=\"q\">-k * q</rate>\n      <equation field=\"q\">max(q, 0)</equation>\n"}},
+       "", {"bad.xml:20: error: an <equation> for 'q' after its <rate> (line 19) in group 'decay': the rate is "
+            "applied after all the group's equations"}},
+      {"EquationForAFieldHeunAdvances",
+       {{"scheme=\"symplectic_euler\"", "scheme=\"heun\""},
+        {"      <rate field=\"q\">-k * q</rate>\n",
+         "      <equation field=\"q\">max(q, 0)</equation>\n      <rate field=\"q\">-k * q</rate>\n"}},
+       "", {"bad.xml:19: error: an <equation> for 'q', which has a <rate> (line 20): scheme 'heun' ends the step "
+            "with the mean of the value before the step and its second stage, so the assignment would not be "
+            "what 'q' becomes; use scheme 'symplectic_euler', or assign another field"}},
+      {"SecondRootElement", {{"</case>\n", "</case>\n<case dimension=\"1\"/>\n"}}, "",
+       {"bad.xml:27: error: a second root element <case> after </case>; a file holds one <case>"}},
       // Empty particle sets, and none at all.
       {"EmptyBox", {{"<box lower=\"-L/2\" upper=\"L/2\"/>", "<box lower=\"0.1\" upper=\"0.2\"/>"}}, "",
        {"bad.xml:13: error: particle set 'water' is empty: no point of its square lattice (spacing 0.25) lies "

@@ -205,5 +205,104 @@ TEST(RunFailure, CollapsedTimeStepStopsTheRun) {
   EXPECT_EQ(frame_times(*simulation).back(), result.time);
 }
 
+TEST(RunFailure, NonFiniteInitialValueStopsAtTimeZeroAndWritesNoFrameOrCheckpoint) {
+  time::RunOptions options;
+  options.output_directory = scratch_folder("failure_initial_nan");
+  // A field with an initial value and no rate: at x0 = -1, sqrt(x.x) is not a number.
+  auto simulation = make_simulation(
+      {oscillator_case(),
+       {{"<field name=\"v\"", "<field name=\"h\"/>\n    <field name=\"v\""},
+        {"  </particles>", "    <initial field=\"h\">sqrt(x.x)</initial>\n  </particles>"}},
+       {{"x0", "-1"}}},
+      options);
+  ASSERT_TRUE(simulation);
+  const time::RunResult result = simulation->run();
+  ASSERT_EQ(result.status, time::RunStatus::NumericalFailure);
+  EXPECT_EQ(result.message,
+            "numerical failure in the initial state (t = 0, after the initial values and the "
+            "<initialise> groups): field 'h' is not finite at particle id 0, position (-1)");
+  EXPECT_EQ(result.step, 0u);
+  EXPECT_EQ(result.last_checkpoint, "");
+  EXPECT_EQ(simulation->output().frames_written(), 0);
+  EXPECT_FALSE(std::filesystem::exists(simulation->output().collection_path()));
+  EXPECT_FALSE(std::filesystem::exists(options.output_directory + "/checkpoints"));
+}
+
+/// A 1D case of 4 particles and one step of 0.1 whose only group is `group`; h starts at 5.
+std::string one_group_case(const std::string& group) {
+  return R"(<case dimension="1">
+  <parameters> <parameter name="dx">0.25</parameter> </parameters>
+  <domain lower="-1" upper="1"/>
+  <fields> <field name="h"/> <field name="g"/> <field name="R"/> <field name="V"/> </fields>
+  <particles name="water" spacing="dx">
+    <box lower="-0.5" upper="0.5"/>
+    <initial field="h">5</initial> <initial field="R">0.5</initial> <initial field="V">dx</initial>
+  </particles>
+  <equations> <group name="a">)" + group + R"(</group> </equations>
+  <integrator end_time="0.1"><time_step>0.1</time_step></integrator>
+  <output frames="1"/>
+</case>
+)";
+}
+
+/// The values of field `name` after running `simulation` to its end.
+std::vector<double> values_at_end(time::Simulation& simulation, const std::string& name) {
+  EXPECT_EQ(simulation.run().status, time::RunStatus::Finished);
+  const double* values = simulation.store().component(simulation.field(name), 0);
+  return {values, values + simulation.store().real_count()};
+}
+
+TEST(GroupSemantics, EquationsForOneFieldApplyInOrderEachSeeingTheOneBefore) {
+  // Pointwise and pair equations mixed: g = 1, h = g + 1 = 2, g = 10 h = 20, h = g + sum(0) = 20.
+  auto simulation = make_simulation_from_text(
+      "equations_in_order",
+      one_group_case("<equation field=\"g\">1</equation> <equation field=\"h\">g + 1</equation>"
+                     "<equation field=\"g\">h*10</equation>"
+                     "<equation field=\"h\">g + sum(0*h_j*W(R_i))</equation>"));
+  ASSERT_TRUE(simulation);
+  for (double h : values_at_end(*simulation, "h")) EXPECT_EQ(h, 20.0);
+}
+
+TEST(GroupSemantics, AnEquationBeforeTheRateOfItsFieldIsWhatTheRateAdvances) {
+  // h = 1, then d(h)/dt = h over one step of 0.1 (symplectic Euler): h = 1 + 0.1 * 1.
+  auto simulation = make_simulation_from_text(
+      "equation_then_rate", one_group_case("<equation field=\"h\">1</equation> <rate field=\"h\">h</rate>"));
+  ASSERT_TRUE(simulation);
+  for (double h : values_at_end(*simulation, "h")) EXPECT_EQ(h, 1.0 + 0.1 * 1.0);
+}
+
+/// The failure message of the oscillator run whose <time_step> is `time_step` from t = 0.5 on.
+std::string failure_with_time_step(const std::string& name, const std::string& time_step) {
+  time::RunOptions options;
+  options.output_directory = scratch_folder(name);
+  auto simulation = make_simulation(
+      {oscillator_case(), {{"<time_step>step</time_step>", "<time_step>0.5 > t ? step : " + time_step + "</time_step>"}}, {}},
+      options);
+  if (!simulation) return "no simulation";
+  const time::RunResult result = simulation->run();
+  EXPECT_EQ(result.status, time::RunStatus::NumericalFailure);
+  EXPECT_GE(result.time, 0.5);
+  return result.message;
+}
+
+TEST(RunFailure, TimeStepThatIsNotANumberIsSaidSo) {
+  const std::string message = failure_with_time_step("failure_nan_step", "sqrt(-1)");
+  EXPECT_NE(message.find("the time step (the value of <time_step>) is nan: not a number"), std::string::npos)
+      << message;
+  EXPECT_EQ(message.find("below 1e-12"), std::string::npos) << message;
+}
+
+TEST(RunFailure, InfiniteTimeStepIsSaidSo) {
+  const std::string message = failure_with_time_step("failure_inf_step", "1/(t - t)");
+  EXPECT_NE(message.find("the time step (the value of <time_step>) is infinite"), std::string::npos)
+      << message;
+}
+
+TEST(RunFailure, NegativeTimeStepIsSaidSo) {
+  const std::string message = failure_with_time_step("failure_negative_step", "-step");
+  EXPECT_NE(message.find("the time step (the value of <time_step>) is negative: -0.09"), std::string::npos)
+      << message;
+}
+
 }  // namespace
 }  // namespace seiche::test

@@ -38,6 +38,10 @@ std::optional<std::pair<std::string, std::string>> split_override(const std::str
 std::optional<Model> read_case(const std::string& path, const CaseOverrides& overrides,
                                DiagnosticSink& diagnostics);
 
+/// \brief The whole text of the file at `path`; nullopt when it cannot be read, with the system's
+/// reason in `reason` ("No such file or directory", "Is a directory", "Permission denied").
+std::optional<std::string> read_text_file(const std::string& path, std::string& reason);
+
 /// \brief Like read_case, from text already in memory; `file_name` is used in messages and for
 /// Model::file, and its stem becomes Model::name.
 std::optional<Model> read_case_text(const std::string& text, const std::string& file_name,

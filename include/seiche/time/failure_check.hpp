@@ -56,4 +56,8 @@ std::optional<NumericalFailure> find_limit_violation(const ParticleStore& store,
 std::string describe(const NumericalFailure& failure, std::uint64_t step, double time,
                      int dimension);
 
+/// \brief The same for the state at t = 0, before the first step: "numerical failure in the
+/// initial state (t = 0, ...): field 'q' is not finite at particle id 2, position (-0.375)".
+std::string describe_initial(const NumericalFailure& failure, int dimension);
+
 }  // namespace seiche::time

@@ -11,7 +11,8 @@
 ///
 /// One step from t (docs/integrators.md): reorder every `reorder_every` steps; keep a copy of the
 /// state (the last good state, written if the step fails); run Plan::time_step with t in slot 0;
-/// cap by the integrator's max_time_step; fail below 1e-12 of the end time; shorten to land on the
+/// cap by the integrator's max_time_step; fail on a step that is not a number, infinite, negative
+/// or below 1e-12 of the end time; shorten to land on the
 /// next output time or stop time; the integrator advances; check the state; write a frame when t
 /// is an output time.
 #include <cstdint>
@@ -85,6 +86,7 @@ class Simulation {
   Simulation& operator=(const Simulation&) = delete;
 
   /// Runs to the stop time, the step limit or a failure; writes the last frame and a checkpoint.
+  /// An initial state that already fails the check writes neither (last_checkpoint is empty).
   RunResult run(RunObserver* observer = nullptr);
 
   double time() const { return time_; }
@@ -103,6 +105,9 @@ class Simulation {
   Simulation(Model model, plan::Plan plan, const RunOptions& options);
   bool set_up(DiagnosticSink& diagnostics);
   std::optional<double> requested_step(std::string& problem);
+  /// The state at t = 0 checked as after a step, and the fields given an <initial> value too
+  /// (the limits on any of these fields with them).
+  std::optional<NumericalFailure> find_initial_failure() const;
   void write_frame(RunObserver* observer);
   std::string write_checkpoint();
   void log(const std::string& text);
