@@ -46,33 +46,17 @@ const BadUse kBadUses[] = {
 
 Model model_with(const std::string& expression, bool iterated) {
   Model model = make_model({"b", "q", "V", "R"}, {"v"});
-  EquationGroup group;
-  group.name = "step";
-  Equation equation;
-  equation.field = "q";
-  equation.expression = {expression, {"test.xml", 10, 1}};
-  equation.where = {"test.xml", 10, 1};
-  group.equations.push_back(equation);
+  EquationGroup& group = add_single_equation_group(model, expression);
   if (iterated) {
     group.until = SourceText{"max_all(abs(q)) < 1", {"test.xml", 12, 1}};
     group.max_iterations = 5;
   }
-  model.groups.push_back(group);
   return model;
 }
 
 TEST(ImagePreviousErrors, EachReportsItsMessageAtItsColumn) {
-  for (const BadUse& bad : kBadUses) {
-    Model model = model_with(bad.expression, bad.iterated);
-    DiagnosticSink diagnostics;
-    EXPECT_FALSE(expr::compile_model(model, diagnostics)) << bad.expression;
-    ASSERT_GE(diagnostics.error_count(), 1) << bad.expression;
-    const Diagnostic& first = diagnostics.all()[0];
-    EXPECT_EQ(first.message, bad.message) << bad.expression;
-    EXPECT_EQ(first.where.line, 10) << bad.expression;
-    EXPECT_EQ(first.where.column, bad.column) << bad.expression << ": " << format(first);
-    EXPECT_EQ(diagnostics.error_count(), 1) << bad.expression << "\n" << diagnostics.format_all();
-  }
+  for (const BadUse& bad : kBadUses)
+    expect_the_single_error(model_with(bad.expression, bad.iterated), bad.expression, bad.message, bad.column);
 }
 
 TEST(ImagePreviousErrors, PreviousOutsideAReductionOfTheUntilAndInTheTimeStepAreErrors) {

@@ -50,9 +50,9 @@ inline EquationGroup make_group(const std::vector<std::string>& equations, const
   return group;
 }
 
-/// Compiles `model` with one group `q = expression` (the expression from column 1 of line 10 of
-/// test.xml) and expects exactly one error: `message`, at that line and `column`.
-inline void expect_single_error(Model model, const std::string& expression, const std::string& message, int column) {
+/// Adds a group "step" with the one equation `q = expression` (the expression from column 1 of
+/// line 10 of test.xml); returns the group.
+inline EquationGroup& add_single_equation_group(Model& model, const std::string& expression) {
   EquationGroup group;
   group.name = "step";
   Equation equation;
@@ -61,6 +61,13 @@ inline void expect_single_error(Model model, const std::string& expression, cons
   equation.where = {"test.xml", 10, 1};
   group.equations.push_back(equation);
   model.groups.push_back(group);
+  return model.groups.back();
+}
+
+/// Compiles `model` and expects exactly one error: `message`, at line 10 of test.xml and
+/// `column` (`expression` names the case in failure messages).
+inline void expect_the_single_error(const Model& model, const std::string& expression, const std::string& message,
+                                    int column) {
   DiagnosticSink diagnostics;
   EXPECT_FALSE(expr::compile_model(model, diagnostics)) << expression;
   ASSERT_GE(diagnostics.error_count(), 1) << expression;
@@ -70,6 +77,13 @@ inline void expect_single_error(Model model, const std::string& expression, cons
   EXPECT_EQ(first.where.column, column) << expression << ": " << format(first);
   EXPECT_EQ(first.where.file, "test.xml");
   EXPECT_EQ(diagnostics.error_count(), 1) << expression << "\n" << diagnostics.format_all();
+}
+
+/// Compiles `model` with one group `q = expression` and expects exactly one error: `message`,
+/// at line 10 and `column`.
+inline void expect_single_error(Model model, const std::string& expression, const std::string& message, int column) {
+  add_single_equation_group(model, expression);
+  expect_the_single_error(model, expression, message, column);
 }
 
 /// Counts stages of `kind` in `program`.
