@@ -124,7 +124,7 @@ bool load_model(const Element* case_root, const std::string& case_file, CaseCont
   }
   DiagnosticSink& diagnostics = context.diagnostics();
   diagnostics.note_inclusion(loaded.source.file,
-                             "used by " + case_file + ":" + std::to_string(loaded.source.used_at.line));
+                             "used by " + file_and_line(loaded.source.used_at));
   std::string reason;
   std::optional<std::string> text = read_text_file(loaded.source.file, reason);
   if (!text) {

@@ -8,15 +8,11 @@
 namespace seiche {
 namespace {
 
-std::string place(const SourceLocation& where) {
-  return where.line > 0 ? where.file + ":" + std::to_string(where.line) : where.file;
-}
-
 std::string origin_text(ValueOrigin origin, const std::string& name, const SourceText& expression) {
   switch (origin) {
-    case ValueOrigin::Case: return "case parameter, " + place(expression.start);
-    case ValueOrigin::ModelDefault: return "model default, " + place(expression.start);
-    case ValueOrigin::CaseSet: return "set by the case, " + place(expression.start);
+    case ValueOrigin::Case: return "case parameter, " + file_and_line(expression.start);
+    case ValueOrigin::ModelDefault: return "model default, " + file_and_line(expression.start);
+    case ValueOrigin::CaseSet: return "set by the case, " + file_and_line(expression.start);
     case ValueOrigin::CommandLine: return "--set " + name + "=" + expression.text;
   }
   return "";

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "seiche/core/diagnostics.hpp"
+#include "seiche/core/reserved_names.hpp"
 
 namespace seiche::case_reader {
 namespace {
@@ -141,25 +142,7 @@ Evaluation ParameterScope::evaluate(const std::string& text) const {
 std::string ParameterScope::why_name_is_invalid(const std::string& name) {
   if (!is_identifier(name))
     return "'" + name + "' is not a name (a letter or '_', then letters, digits or '_')";
-  static const char* const built_in[] = {"x", "id", "t", "dt"};
-  for (const char* reserved : built_in)
-    if (name == reserved) return "'" + name + "' is a built-in name (x, id, t, dt)";
-  // Names of the expression language's vector, tensor and neighbour operators
-  // (docs/expressions.md).
-  static const char* const operators[] = {
-      "sum",      "grad",  "div",   "laplace",   "grad_corrected", "div_corrected", "W",
-      "gradW",    "vec",   "dot",   "norm",      "min_all",        "max_all",       "sum_all",
-      "mean_all", "r_ij",  "tensor", "outer",    "transpose",      "det",           "adjugate",
-      "inverse",  "trace",    "previous"};
-  for (const char* reserved : operators)
-    if (name == reserved) return "'" + name + "' is an operator of the expression language";
-  // The wall-image terms of pair terms, and the field names whose _j they would shadow.
-  static const char* const wall_image_terms[] = {"image_j", "image_offset_j", "own_image_ij",
-                                                 "image", "image_offset"};
-  for (const char* reserved : wall_image_terms)
-    if (name == reserved)
-      return "'" + name + "' is reserved for the wall-image terms image_j, image_offset_j and "
-             "own_image_ij";
+  if (const std::string reason = reserved_name_reason(name); !reason.empty()) return reason;
   mu::Parser parser;
   if (parser.GetFunDef().count(name) > 0 || parser.GetConst().count(name) > 0)
     return "'" + name + "' is a built-in function or constant of the expression language";

@@ -68,8 +68,7 @@ void read_declarations(const Element* root, CaseContext& context, Model& model) 
       }
       if (const NamedExpression* input = model.find_input(name)) {
         context.error_at_attribute(element, "name",
-                                   "field '" + name + "' has the name of an input (" + input->where.file +
-                                       ":" + std::to_string(input->where.line) +
+                                   "field '" + name + "' has the name of an input (" + file_and_line(input->where) +
                                        "); an expression could not tell them apart");
         continue;
       }

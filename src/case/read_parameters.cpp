@@ -34,19 +34,15 @@ struct Declarations {
     if (found == index.end()) return nullptr;
     return found->second.first ? &inputs[found->second.second] : &parameters[found->second.second];
   }
-  /// The names a <set> or --set may name: the model's (or, without a model, every parameter).
-  std::vector<std::string> settable_names(bool has_model) const {
+  /// The names a <set> may name (`of_model_only`: the model's) or --set may name (every one).
+  std::vector<std::string> settable_names(bool of_model_only) const {
     std::vector<std::string> names;
     for (const auto* list : {&parameters, &inputs})
       for (const Declared& d : *list)
-        if (d.of_model || !has_model) names.push_back(d.name);
+        if (d.of_model || !of_model_only) names.push_back(d.name);
     return names;
   }
 };
-
-std::string file_line(const SourceLocation& where) {
-  return where.file + ":" + std::to_string(where.line);
-}
 
 void declare(const Element* element, bool is_input, CaseContext& context, Declarations& declared) {
   const std::string name = context.word(element, "name");
@@ -71,7 +67,7 @@ void declare(const Element* element, bool is_input, CaseContext& context, Declar
     }
     // The case's own parameters come first: `first` is the case's, `element` the model's.
     context.error_at_attribute(first->element, "name",
-                               "'" + name + "' is a parameter of the model (" + file_line(context.where(element)) +
+                               "'" + name + "' is a parameter of the model (" + file_and_line(context.where(element)) +
                                    "); give it this case's value with <set name=\"" + name +
                                    "\">...</set> (a <parameter> declares a new one)");
     return;
@@ -129,9 +125,7 @@ void apply_overrides(const CaseOverrides& overrides, bool has_model, CaseContext
     const std::string argument = "--set " + name + "=" + value;
     Declared* target = declared.find(name);
     if (target == nullptr) {
-      std::vector<std::string> names;
-      for (const Declared& d : declared.parameters) names.push_back(d.name);
-      for (const Declared& d : declared.inputs) names.push_back(d.name);
+      const std::vector<std::string> names = declared.settable_names(false);
       std::string message = "unknown parameter '" + name + "' in " + argument;
       const std::string suggestion = closest_match(name, names);
       if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
@@ -156,7 +150,7 @@ void check_required(const Declarations& declared, const Model& model, CaseContex
       context.diagnostics().error(
           model.model_source.used_at,
           "model " + std::string(d.is_input ? "input '" : "parameter '") + d.name + "' (" +
-              file_line(context.where(d.element)) + (doc.empty() ? "" : ": " + doc) +
+              file_and_line(context.where(d.element)) + (doc.empty() ? "" : ": " + doc) +
               ") has no default; this case must give it a value: <set name=\"" + d.name +
               "\">...</set>");
     }
@@ -262,7 +256,7 @@ void read_parameters(const Element* root, const CaseOverrides& overrides, CaseCo
       const SourceLocation later_place = context.where(declared[later->second].element);
       const std::string line = later_place.file == context.map().file()
                                    ? "line " + std::to_string(later_place.line)
-                                   : file_line(later_place);
+                                   : file_and_line(later_place);
       if (!cycle.empty()) {
         message = "circular parameter references: '" + parameter.name + "'";
         for (const std::string& step : cycle) message += " uses '" + step + "', which";

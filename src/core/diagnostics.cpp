@@ -36,6 +36,10 @@ std::string line_containing(const SourceText& source, std::size_t offset) {
   return line;
 }
 
+std::string file_and_line(const SourceLocation& where) {
+  return where.line > 0 ? where.file + ":" + std::to_string(where.line) : where.file;
+}
+
 std::string format(const Diagnostic& d) {
   std::ostringstream out;
   out << (d.where.file.empty() ? "<input>" : d.where.file);

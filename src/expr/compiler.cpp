@@ -12,6 +12,7 @@
 #include "parser.hpp"
 #include "previous_values.hpp"
 #include "schedule.hpp"
+#include "seiche/core/reserved_names.hpp"
 #include "sema.hpp"
 
 namespace seiche::expr {
@@ -180,8 +181,7 @@ class ModelCompiler {
     const bool all_output = model_.output.fields.empty();
     for (const FieldDecl& field : model_.fields) {
       if (field.name == "x") continue;
-      if (field.name == "id" || field.name == "t" || field.name == "dt" || field.name == "r_ij" ||
-          field.name == "own_image_ij" || field.name == "image" || field.name == "image_offset") {
+      if (!reserved_name_reason(field.name).empty()) {
         diagnostics_.error(field.where, "'" + field.name + "' is a built-in name and cannot be declared as a field");
         continue;
       }

@@ -100,7 +100,7 @@ bool Simulation::set_up(DiagnosticSink& diagnostics) {
     diagnostics.error({"command line", 0, 0},
                       "--end-time " + number_text(options_.stop_time) + " is after the case's end "
                       "time " + number_text(settings.end_time) + " (end_time of <integrator>, " +
-                          settings.where.file + ":" + std::to_string(settings.where.line) +
+                          file_and_line(settings.where) +
                           "); a run stops at its end time");
 
   std::optional<io::Checkpoint> checkpoint;

@@ -76,7 +76,9 @@ std::string newton_case(bool use_previous) {
 std::unique_ptr<time::Simulation> run_newton(bool use_previous) {
   auto simulation = make_simulation_from_text(use_previous ? "previous_value_previous" : "previous_value_copy",
                                               newton_case(use_previous));
-  if (simulation) EXPECT_EQ(simulation->run().status, time::RunStatus::Finished);
+  if (simulation) {
+    EXPECT_EQ(simulation->run().status, time::RunStatus::Finished);
+  }
   return simulation;
 }
 

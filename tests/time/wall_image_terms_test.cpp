@@ -144,7 +144,7 @@ void periodic_copies(std::vector<Point>& points, int axis, double lower, double 
 void mirror_images(std::vector<Point>& points, int axis, double lower, double upper, double reach) {
   const std::size_t existing = points.size();
   for (std::size_t p = 0; p < existing; ++p) {
-    for (const auto [plane, inward] : {std::pair{lower, 1.0}, std::pair{upper, -1.0}}) {
+    for (const auto& [plane, inward] : {std::pair{lower, 1.0}, std::pair{upper, -1.0}}) {
       const double inside = (points[p].x[axis] - plane) * inward;
       if (!(inside >= 0.0 && inside < reach)) continue;
       Point image = points[p];

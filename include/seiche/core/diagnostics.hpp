@@ -75,6 +75,9 @@ class DiagnosticSink {
   int error_count_ = 0;
 };
 
+/// \brief "FILE:LINE" (just "FILE" when the line is not known), for messages that cite a place.
+std::string file_and_line(const SourceLocation& where);
+
 /// \brief The closest of `candidates` to `name` by edit distance, or "" when none is close enough
 /// to be a plausible typo. Used for every "did you mean" in Seiche.
 std::string closest_match(const std::string& name, const std::vector<std::string>& candidates);
