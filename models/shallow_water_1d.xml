@@ -31,7 +31,7 @@
     <parameter name="R_cap" doc="with front = 1: largest support radius over its initial value (the front particles stretch: a cap of 3 floors the front depth at 0.14 hl)">30</parameter>
     <input name="initial_depth" doc="the depth at t = 0 as a function of x, m (no default: every case sets it)"/>
   </parameters>
-  <sph kernel="wendland_c2" radius="R" volume="A" pair="i"/>
+  <sph kernel="wendland_c2" radius="R" volume="A" pair="i" velocity="v" fluid_volume="V"/>
   <fields>
     <field name="z" doc="bed elevation, m (flat)"/>
     <field name="b" doc="depth, m"/>

@@ -57,7 +57,7 @@
     <input name="bed" doc="bed elevation z(x), positive up, m: evaluated at the start and every step (the particles move over the bed); no default: every case sets it"/>
     <input name="wind_stress" doc="wind stress over the water density, m^2/s^2, a vector function of t (and x): by default the constant wind (wx, wy) with the drag k_v |w| w (docs/numerics.md, Momentum), ramped up linearly over ramp">min(t/ramp, 1)*k_v*wind_speed*vec(wx, wy)</input>
   </parameters>
-  <sph kernel="wendland_c2" radius="R" volume="A" pair="i"/>
+  <sph kernel="wendland_c2" radius="R" volume="A" pair="i" velocity="v" fluid_volume="V"/>
   <fields>
     <field name="z" doc="bed elevation (positive up), m"/>
     <field name="b" doc="depth, m"/>

@@ -52,7 +52,7 @@
     <parameter name="det_min" doc="smallest det of the correction matrix M (1 on the full lattice) for which the corrected surface gradient is used; below it the bed slope">0.2</parameter>
   </parameters>
   <domain lower="-2*L, -2*L" upper="3*L, 3*L"/>
-  <sph kernel="wendland_c2" radius="R" volume="A" pair="i"/>
+  <sph kernel="wendland_c2" radius="R" volume="A" pair="i" velocity="v" fluid_volume="V"/>
   <fields>
     <field name="z" doc="bed elevation (positive up), m"/>
     <field name="b" doc="depth, m"/>

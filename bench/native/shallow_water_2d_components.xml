@@ -63,7 +63,7 @@
     <parameter name="beta" doc="kernel-sum regularisation coefficient (0: off; at 1 the ellipse on a 25 %-jittered lattice is unstable at rest)">3</parameter>
     <input name="bed" doc="bed elevation z(x), positive up, m: evaluated at the start and every step (the particles move over the bed); no default: every case sets it"/>
   </parameters>
-  <sph kernel="wendland_c2" radius="R" volume="A" pair="i"/>
+  <sph kernel="wendland_c2" radius="R" volume="A" pair="i" velocity="v" fluid_volume="V"/>
   <fields>
     <field name="z" doc="bed elevation (positive up), m"/>
     <field name="b" doc="depth, m"/>

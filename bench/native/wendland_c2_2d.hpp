@@ -5,7 +5,7 @@
 ///   W = (7/(pi R^2)) t^4 (2q + 1),   F = (1/r) dW/dr = 4 (7/(pi R^4)) (-5 t^3),
 /// so grad_i W_ij = F (x_i - x_j). Per particle i the caller computes 1/R_i once and the two
 /// scales below; per pair only q, t and a few products remain. The products are grouped as the
-/// library's kernels group them (src/particles/kernel_batch.hpp), so both round alike.
+/// library's kernels group them (src/particles/seiche/particles/kernel_definition.hpp), so both round alike.
 #include <algorithm>
 #include <numbers>
 

@@ -3,7 +3,6 @@ add_library(seiche_case
   case_context.cpp
   case_hash.cpp
   describe_values.cpp
-  lattice.cpp
   merge_model.cpp
   model_file.cpp
   parameter_scope.cpp
@@ -20,7 +19,7 @@ add_library(seiche_case
   xml_source_map.cpp
 )
 target_include_directories(seiche_case PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(seiche_case PUBLIC seiche_core PRIVATE tinyxml2::tinyxml2 muparser::muparser)
+target_link_libraries(seiche_case PUBLIC seiche_core seiche_particles seiche_time PRIVATE tinyxml2::tinyxml2 muparser::muparser)
 # Model files are found in the source tree's models/ and in the installed share/seiche/models.
 include(GNUInstallDirs)
 target_compile_definitions(seiche_case PRIVATE

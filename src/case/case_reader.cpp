@@ -14,7 +14,7 @@
 #include "merge_model.hpp"
 #include "model_builder.hpp"
 #include "model_file.hpp"
-#include "seiche/case/lattice.hpp"
+#include "seiche/particles/lattice.hpp"
 #include "structure_check.hpp"
 
 namespace seiche {

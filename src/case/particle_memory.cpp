@@ -9,7 +9,7 @@
 #include <string>
 
 #include "seiche/case/case_reader.hpp"
-#include "seiche/case/lattice.hpp"
+#include "seiche/particles/lattice.hpp"
 
 namespace seiche {
 

@@ -86,17 +86,23 @@ void read_declarations(const Element* root, CaseContext& context, Model& model) 
     model.sph.radius_field = context.word(sph, "radius");
     model.sph.volume_field = context.word(sph, "volume");
     model.sph.pair_radius = context.word(sph, "pair");
+    model.sph.velocity_field = context.word(sph, "velocity");
+    model.sph.fluid_volume_field = context.word(sph, "fluid_volume");
     model.sph.where = context.where(sph);
     // Fields named here explicitly must exist; the defaults are checked by the compiler, only if a
     // neighbour operator needs them.
-    for (const char* attribute : {"radius", "volume"}) {
+    for (const char* attribute : {"radius", "volume", "fluid_volume", "velocity"}) {
       if (!context.present(sph, attribute)) continue;
       const std::string name = context.word(sph, attribute);
+      const FieldType wanted =
+          std::string(attribute) == "velocity" ? FieldType::Vector : FieldType::Scalar;
       if (check_field_name(name, sph, attribute, false, context, model) &&
-          model.find_field(name)->type != FieldType::Scalar)
+          model.find_field(name)->type != wanted)
         context.error_at_attribute(sph, attribute,
                                    "field '" + name + "' of attribute '" + attribute +
-                                       "' of <sph> must be a scalar field");
+                                       "' of <sph> must be a " +
+                                       (wanted == FieldType::Vector ? "vector" : "scalar") +
+                                       " field");
     }
   }
 }

@@ -2,6 +2,7 @@
 #include <map>
 
 #include "model_builder.hpp"
+#include "seiche/time/integrator.hpp"
 
 namespace seiche::case_reader {
 namespace {
@@ -141,7 +142,8 @@ void read_groups(const Element* root, CaseContext& context, Model& model) {
 }
 
 void check_assignments_of_advanced_fields(CaseContext& context, const Model& model) {
-  if (model.integrator.scheme != "heun") return;
+  const time::IntegratorInfo* scheme = time::find_integrator(model.integrator.scheme);
+  if (scheme == nullptr || !scheme->combines_stages) return;
   std::map<std::string, const Equation*> rate_of;  // field -> its first <rate>
   for (const EquationGroup& group : model.groups)
     for (const Equation& equation : group.equations)
@@ -154,8 +156,9 @@ void check_assignments_of_advanced_fields(CaseContext& context, const Model& mod
           equation.where,
           "an <equation> for '" + equation.field + "', which has a <rate> (line " +
               std::to_string(rate->second->where.line) +
-              "): scheme 'heun' ends the step with the mean of the value before the step and its "
-              "second stage, so the assignment would not be what '" + equation.field +
+              "): scheme '" + model.integrator.scheme +
+              "' ends the step with a combination of its stages' values, so the assignment would "
+              "not be what '" + equation.field +
               "' becomes; use scheme 'symplectic_euler', or assign another field");
     }
 }

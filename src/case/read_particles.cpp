@@ -111,7 +111,6 @@ void read_particle_sets(const Element* root, CaseContext& context, Model& model)
       context.error_at_attribute(element, "name",
                                  "duplicate particle set '" + set.name + "' (the first is on line " +
                                      std::to_string(context.where(existing->second).line) + ")");
-    set.kind = context.word(element, "kind");
     set.lattice = context.word(element, "lattice");
     if (set.lattice == "hexagonal" && context.dimension != 2)
       context.error_at_attribute(element, "lattice",

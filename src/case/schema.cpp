@@ -2,6 +2,12 @@
 // reader's validation, its defaults and the reference in docs/case-format.md all follow from it.
 #include "seiche/case/schema.hpp"
 
+#include <deque>
+#include <string>
+
+#include "seiche/particles/kernel.hpp"
+#include "seiche/time/integrator.hpp"
+
 namespace seiche::case_schema {
 namespace {
 
@@ -26,10 +32,26 @@ AttributeSchema choice(std::string_view name, std::vector<std::string_view> allo
           doc};
 }
 
-// Kernel keywords of include/seiche/particles/kernel.hpp (kernel_registry); kept here as a list
-// until the case module can link the particles module's registry.
-const std::vector<std::string_view> kernel_names = {"wendland_c2", "wendland_c4", "cubic_spline",
-                                                    "quintic_spline"};
+/// Views of `names`, kept alive here: the schema outlives any registry change.
+std::vector<std::string_view> kept_names(const std::vector<std::string>& names) {
+  static std::deque<std::string> storage;
+  std::vector<std::string_view> views;
+  for (const std::string& name : names) views.emplace_back(storage.emplace_back(name));
+  return views;
+}
+
+// The choice lists that extensions grow come from their registries (kernels, integrators), read
+// when the schema is first used.
+std::vector<std::string_view> kernel_names() {
+  std::vector<std::string> names;
+  for (const KernelInfo& info : kernel_registry()) names.push_back(info.name);
+  return kept_names(names);
+}
+std::vector<std::string_view> integrator_names() {
+  std::vector<std::string> names;
+  for (const time::IntegratorInfo& info : time::integrator_registry()) names.push_back(info.name);
+  return kept_names(names);
+}
 const std::vector<std::string_view> axis_names = {"x", "y", "z"};
 
 std::vector<ElementSchema> make_elements() {
@@ -76,9 +98,17 @@ std::vector<ElementSchema> make_elements() {
 
       {"sph", {"case", "model"}, Occurs::Optional, "", Content::Empty,
        "Defaults of the neighbour operators (grad, div, laplace); each operator may override them.",
-       {choice("kernel", kernel_names, "wendland_c2", "The SPH kernel."),
+       {choice("kernel", kernel_names(), "wendland_c2", "The SPH kernel."),
         optional("radius", T::Name, "R", "The field holding each particle's support radius (R = 2h)."),
-        optional("volume", T::Name, "V", "The field holding each particle's measure V_j."),
+        optional("volume", T::Name, "V",
+                 "The field holding each particle's measure V_j (also the probes' weights)."),
+        optional("velocity", T::Name, "",
+                 "The vector field of the particles' velocity: diagnostics' kinetic_energy and "
+                 "max_speed, and the normal velocity a wall reflects. Without it those columns "
+                 "are empty and confinement moves positions only."),
+        optional("fluid_volume", T::Name, "",
+                 "The field diagnostics' volume column sums and kinetic energy weights (the "
+                 "volume of fluid a particle carries; default: the measure `volume`)."),
         choice("pair", {"i", "j", "mean", "max"}, "i",
                "The support radius a pair i-j uses: R_i, R_j, their mean or their maximum.")}},
 
@@ -95,7 +125,6 @@ std::vector<ElementSchema> make_elements() {
        "A particle set: a lattice of points inside one shape, then initial values. The first "
        "set is the one written to the main .pvd collection.",
        {required("name", T::Name, "The set's name (unique)."),
-        choice("kind", {"fluid", "wall"}, "fluid", "Wall particles are not advanced in time."),
         required("spacing", T::Number, "The lattice spacing dx.", Bound::Positive),
         choice("lattice", {"square", "hexagonal"}, "square",
                "Square (any dimension) or hexagonal (2D only; rows dx*sqrt(3)/2 apart)."),
@@ -163,8 +192,8 @@ std::vector<ElementSchema> make_elements() {
 
       {"integrator", {"case", "model"}, Occurs::Optional, "", Content::Empty,
        "Time integration (exactly once: in the model, or in a case without one).",
-       {choice("scheme", {"symplectic_euler", "heun"}, "symplectic_euler",
-               "Symplectic Euler (seed eq. 16) or Heun's second-order scheme."),
+       {choice("scheme", integrator_names(), "symplectic_euler",
+               "The time integrator: a name of the integrator registry (docs/integrators.md)."),
         required("end_time", T::Number, "When the run ends.", Bound::Positive),
         optional("max_dt", T::Number, "0", "Cap on the time step (0: none).", Bound::NonNegative)}},
       {"time_step", {"integrator"}, Occurs::Once, "", Content::Expression,

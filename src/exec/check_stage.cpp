@@ -63,7 +63,6 @@ void check_stage(const plan::Stage& stage, const StageContext& context) {
     if (!in_range(store.reg)) fail(stage, 0, "store register out of range");
     check_field(stage, 0, store.field, store.component, context);
   }
-  if (pair && context.neighbours == nullptr) fail(stage, 0, "pair stage without neighbour lists");
 }
 
 }  // namespace seiche::exec

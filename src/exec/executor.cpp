@@ -39,6 +39,21 @@ GhostBoundary::ImageFields image_fields(const plan::Plan& plan, const std::vecto
   return fields;
 }
 
+/// Every program of the plan, for the executor's table of prepared stages.
+std::vector<const plan::Program*> plan_programs(const plan::Plan& plan) {
+  std::vector<const plan::Program*> programs;
+  for (const plan::Program& program : plan.region_tests) programs.push_back(&program);
+  for (const auto* groups : {&plan.initial, &plan.groups})
+    for (const plan::GroupPlan& group : *groups) {
+      programs.push_back(&group.body);
+      programs.push_back(&group.until);
+    }
+  programs.push_back(&plan.time_step);
+  programs.push_back(&plan.output_only);
+  for (const auto& [name, program] : plan.diagnostics) programs.push_back(&program);
+  return programs;
+}
+
 }  // namespace
 
 Executor::Executor(const plan::Plan& plan, ParticleStore& store, GhostBoundary* ghosts,
@@ -55,6 +70,8 @@ Executor::Executor(const plan::Plan& plan, ParticleStore& store, GhostBoundary* 
   for (std::size_t k = 0; k < plan.fields.size(); ++k)
     store_field_.push_back(field_for(plan.fields[k], static_cast<int>(k), store));
   if (ghosts_ != nullptr) ghosts_->set_image_fields(image_fields(plan, store_field_));
+  for (const plan::Program* program : plan_programs(plan))
+    for (const plan::Stage& stage : program->stages) prepared_.emplace(&stage, nullptr);
   search_.set_domain(domain_lower, domain_upper);
   search_.set_threads(threads_);
   // Debugging and measuring knobs (executor.hpp).
@@ -133,10 +150,28 @@ void Executor::run(const plan::Program& program) {
       list = &search_.list();
     }
     StageContext context{store_, list, store_field_, scalars_, threads_};
-    backend_->run(stage, context);
+    run_stage(stage, context);
     for (const plan::Store& written : stage.stores)
       if (written.field == 0 || written.field == neighbours_radius_field_) mark_stale();
   }
+}
+
+void Executor::run_stage(const plan::Stage& stage, StageContext& context) {
+  const auto kept = prepared_.find(&stage);
+  if (kept == prepared_.end()) {  // not a stage of the plan: nothing to keep it for
+    backend_->run(stage, context);
+    return;
+  }
+  if (!kept->second) {
+    kept->second = backend_->prepare(stage, context);
+    ++stage_preparations_;
+  }
+  backend_->run(stage, *kept->second, context);
+}
+
+void Executor::set_backend(std::unique_ptr<Backend> backend) {
+  backend_ = std::move(backend);
+  for (auto& [stage, prepared] : prepared_) prepared.reset();  // the new backend prepares anew
 }
 
 int Executor::run_group(const plan::GroupPlan& group, bool& converged) {

@@ -351,15 +351,16 @@ void describe_block(const NeighbourList& list, std::uint64_t first, int lanes, s
 
 }  // namespace
 
-void run_pair_stage(const plan::Stage& stage, StageContext& context,
+void run_pair_stage(const plan::Stage& stage, const PreparedCode& prepared, StageContext& context,
                     std::vector<std::vector<double>>& results) {
+  if (context.neighbours == nullptr)
+    throw std::logic_error("pair stage '" + stage.description + "' without neighbour lists");
   const NeighbourList& list = *context.neighbours;
   const std::size_t set_begin = context.store.set_begin(stage.set);
   const std::size_t set_end = context.store.set_end(stage.set);
   if (list.particle_count() < set_end)
     throw std::logic_error("pair stage '" + stage.description +
                            "': the neighbour lists do not cover its particle set");
-  const PreparedCode prepared = prepare_code(stage);
   const std::size_t code_size = prepared.block_code.size();
   PairSources sources{std::vector<const double*>(code_size, nullptr),
                       {std::vector<const double*>(code_size, nullptr),

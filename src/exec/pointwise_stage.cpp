@@ -57,8 +57,8 @@ ResolvedLoads resolve_loads(const std::vector<plan::Instruction>& code, StageCon
   return loads;
 }
 
-void run_pointwise_stage(const plan::Stage& stage, StageContext& context) {
-  const PreparedCode prepared = prepare_code(stage);
+void run_pointwise_stage(const plan::Stage& stage, const PreparedCode& prepared,
+                         StageContext& context) {
   const ResolvedLoads loads = resolve_loads(prepared.block_code, context);
   std::vector<double*> targets;
   for (const plan::Store& store : stage.stores)

@@ -84,34 +84,40 @@ int difference_component(const std::vector<plan::Instruction>& code,
   return at_i.component;
 }
 
-/// Matches sqrt(r_0 * r_0 + r_1 * r_1 + ...) at the Sqrt `root`, summed left to right as the
-/// lowering writes it, with every square and partial sum read only by the chain.
+/// Matches |r| = sqrt(sum of r_c * r_c) at the Sqrt `root`: the sum's terms are the squares of
+/// the component differences of one position field, each component once, added in any order and
+/// grouping (the match reads the plan's meaning, not the lowering's instruction order), with every
+/// square and partial sum read only by the sum.
 bool match_pair_distance(const std::vector<plan::Instruction>& code,
                          const std::vector<std::array<int, 3>>& read_value,
                          const std::vector<int>& read_count, const std::vector<int>& last_use,
                          int root, PairDistance& out) {
   if (code[root].op != plan::OpCode::Sqrt) return false;
   const auto private_value = [&](int v) { return read_count[v] == 1 && last_use[v] != kLiveToEnd; };
-  std::vector<int> squares;  // last component first
   PairDistance found;
-  int v = read_value[root][0];
-  while (code[v].op == plan::OpCode::Add) {
+  std::vector<int> terms, pending = {read_value[root][0]};
+  while (!pending.empty()) {
+    const int v = pending.back();
+    pending.pop_back();
+    if (code[v].op != plan::OpCode::Add) {
+      terms.push_back(v);
+      if (terms.size() > 3) return false;
+      continue;
+    }
     if (!private_value(v)) return false;
     found.chain.push_back(v);
-    squares.push_back(read_value[v][1]);
-    v = read_value[v][0];
+    pending.push_back(read_value[v][0]);
+    pending.push_back(read_value[v][1]);
   }
-  squares.push_back(v);
-  if (squares.size() > 3) return false;
-  found.dimension = static_cast<int>(squares.size());
-  for (int c = 0; c < found.dimension; ++c) {
-    const int square = squares[found.dimension - 1 - c];
+  found.dimension = static_cast<int>(terms.size());
+  for (const int square : terms) {
     if (code[square].op != plan::OpCode::Multiply || read_value[square][0] != read_value[square][1])
       return false;
-    if (!private_value(square)) return false;  // the square is read by the chain alone
+    if (!private_value(square)) return false;  // the square is read by the sum alone
     int field = -1;
-    if (difference_component(code, read_value, read_value[square][0], field) != c) return false;
-    if (c > 0 && field != found.field) return false;
+    const int c = difference_component(code, read_value, read_value[square][0], field);
+    if (c < 0 || c >= found.dimension || found.component_value[c] >= 0) return false;
+    if (found.field >= 0 && field != found.field) return false;
     found.field = field;
     found.component_value[c] = read_value[square][0];
     found.chain.push_back(square);

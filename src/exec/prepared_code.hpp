@@ -34,8 +34,11 @@ struct FusedOperands {
 /// Pair stages: the pair distance. The lowering writes |r_ij| as
 ///   r_c = x_i.c - x_j.c (c < d),  s = r_0 * r_0 (+ r_1 * r_1 (+ r_2 * r_2)),  |r| = sqrt(s):
 /// 3d + 1 block loops (each a pass over the block's registers). prepare_code turns that chain into
-/// one instruction that computes r_c and |r| in one loop over the lanes, with the same operations in
-/// the same order (pair_stage.cpp is compiled with -ffp-contract=off: bitwise the same values).
+/// one instruction that computes r_c and |r| in one loop over the lanes. It matches the meaning,
+/// sqrt of the sum of the d squares of one position field's component differences, whatever the
+/// order and grouping of the sum in the plan, and computes the sum in component order as above
+/// (pair_stage.cpp is compiled with -ffp-contract=off: bitwise the values of the lowering's
+/// chain; a 3D plan that groups the sum otherwise may differ from its own chain in the last bit).
 /// The r_c stay available in registers to the rest of the code (e.g. grad W = F r_ij).
 
 struct PreparedCode {

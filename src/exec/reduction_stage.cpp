@@ -43,8 +43,8 @@ double identity(plan::ReductionKind kind) {
 
 }  // namespace
 
-void run_reduction_stage(const plan::Stage& stage, StageContext& context) {
-  const PreparedCode prepared = prepare_code(stage);
+void run_reduction_stage(const plan::Stage& stage, const PreparedCode& prepared,
+                         StageContext& context) {
   const ResolvedLoads loads = resolve_loads(prepared.block_code, context);
   const std::size_t set_begin = context.store.set_begin(stage.set);
   const std::size_t set_end = context.store.set_end(stage.set);

@@ -4,30 +4,34 @@
 /// fused pair passes over the neighbour list, and deterministic global reductions.
 #include <vector>
 
+#include "prepared_code.hpp"
 #include "seiche/exec/executor.hpp"
 
 namespace seiche::exec {
 
 /// Runs a Pointwise stage over the particles of its set. Each block's stores are written after
 /// all of the block's code ran; a particle reads only itself, so no other block sees them early.
-void run_pointwise_stage(const plan::Stage& stage, StageContext& context);
+void run_pointwise_stage(const plan::Stage& stage, const PreparedCode& prepared,
+                         StageContext& context);
 
 /// Runs a Pair stage: the code runs per pair (blocks of pairs cut from the CSR list), each store's
 /// register is summed over the neighbours j of i in list order into `results` (one array per
 /// store), then copied into the fields once every particle is done (gather form).
-void run_pair_stage(const plan::Stage& stage, StageContext& context,
+void run_pair_stage(const plan::Stage& stage, const PreparedCode& prepared, StageContext& context,
                     std::vector<std::vector<double>>& results);
 
 /// Runs a Reduction stage: the register over the set, reduced into the scalar slot. Sums are
 /// taken per fixed chunk of particles, then over the chunks in order, so the rounding does not
 /// depend on the thread count.
-void run_reduction_stage(const plan::Stage& stage, StageContext& context);
+void run_reduction_stage(const plan::Stage& stage, const PreparedCode& prepared,
+                         StageContext& context);
 
 /// Runs a Scalar stage: its code once, in one lane, into scalar `reduction_slot`.
 void run_scalar_stage(const plan::Stage& stage, StageContext& context);
 
 /// Throws std::logic_error when `stage` is malformed (an opcode its kind does not allow, a
-/// register or field out of range). A malformed plan is a compiler bug, not a user error.
+/// register or field out of range). A malformed plan is a compiler bug, not a user error. Run once
+/// per stage, when the backend prepares it.
 void check_stage(const plan::Stage& stage, const StageContext& context);
 
 /// The particle range [begin, end) of `part` of `parts` equal slices of [first, last).

@@ -2,6 +2,7 @@
 /// \brief CsvWriter: rows kept in memory, the whole table rewritten atomically on flush().
 #include "seiche/io/csv_writer.hpp"
 
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -29,7 +30,16 @@ std::vector<std::string> split_line(const std::string& line) {
 }  // namespace
 
 CsvWriter::CsvWriter(std::string path, std::vector<std::string> columns)
-    : path_(std::move(path)), columns_(std::move(columns)) {}
+    : path_(std::move(path)), columns_(std::move(columns)), absent_(columns_.size(), false) {}
+
+void CsvWriter::mark_absent(const std::string& column) {
+  for (std::size_t k = 0; k < columns_.size(); ++k)
+    if (columns_[k] == column) {
+      absent_[k] = true;
+      return;
+    }
+  throw std::invalid_argument("CsvWriter '" + path_ + "': no column '" + column + "'");
+}
 
 CsvWriter CsvWriter::resume(std::string path, std::vector<std::string> columns,
                             std::size_t keep_rows) {
@@ -43,6 +53,11 @@ CsvWriter CsvWriter::resume(std::string path, std::vector<std::string> columns,
     ++line_number;
     std::vector<double> row;
     for (const std::string& cell : split_line(line)) {
+      if (cell.empty() && row.size() < writer.absent_.size()) {  // an absent column (mark_absent)
+        writer.absent_[row.size()] = true;
+        row.push_back(std::numeric_limits<double>::quiet_NaN());
+        continue;
+      }
       const auto value = detail::parse_double(cell);
       if (!value)
         throw IoError("cannot resume '" + path + "': line " + std::to_string(line_number) +
@@ -75,7 +90,7 @@ void CsvWriter::flush() {
   for (const std::vector<double>& row : rows_) {
     for (std::size_t k = 0; k < row.size(); ++k) {
       if (k) text += ',';
-      text += detail::exact_text(row[k]);
+      if (!absent_[k]) text += detail::exact_text(row[k]);
     }
     text += '\n';
   }

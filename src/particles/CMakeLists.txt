@@ -13,6 +13,7 @@ add_library(seiche_particles
   ellipse_geometry.cpp
   boundary.cpp
   image_fields.cpp
+  lattice.cpp
 )
 target_include_directories(seiche_particles PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(seiche_particles PUBLIC seiche_core OpenMP::OpenMP_CXX)
@@ -20,7 +21,7 @@ target_link_libraries(seiche_particles PUBLIC seiche_core OpenMP::OpenMP_CXX)
 # kernel's gradient selects between two formulas, one with a division; GCC only if-converts that
 # select when it may evaluate the division unconditionally, i.e. with -fno-trapping-math. The
 # flag changes no computed value (rounding is untouched); it only drops FP-exception semantics,
-# which Seiche never enables. -ffp-contract=off: the AVX-512F clone of the loops (kernel_batch.hpp)
+# which Seiche never enables. -ffp-contract=off: the AVX-512F clone of the loops (seiche/particles/kernel_definition.hpp)
 # may not fuse a multiply and an add, so that every clone rounds alike.
 set_source_files_properties(
   kernel_wendland_c2.cpp kernel_wendland_c4.cpp kernel_cubic_spline.cpp kernel_quintic_spline.cpp

@@ -10,7 +10,7 @@
 #include <algorithm>
 #include <numbers>
 
-#include "kernel_batch.hpp"
+#include "seiche/particles/kernel_definition.hpp"
 
 namespace seiche::kernel_detail {
 namespace {

@@ -1,39 +1,58 @@
 /// \file
-/// \brief The kernel registry: one line per kernel (its file kernel_<name>.cpp gives the entry),
-/// and the dispatch from (kernel, dimension) to the batch loop, made once per call, outside it.
-#include <array>
+/// \brief The kernel registry: one line per built-in kernel (its file kernel_<name>.cpp gives the
+/// entry), register_kernel for kernels defined elsewhere, and the dispatch from (kernel,
+/// dimension) to the batch loop, made once per call, outside it.
+#include <stdexcept>
+#include <string>
 
-#include "kernel_batch.hpp"
+#include "seiche/particles/kernel_definition.hpp"
 
 namespace seiche {
 namespace {
 
 using kernel_detail::KernelEntry;
 
-const std::array<KernelEntry, 4>& entries() {
-  // Indexed by KernelId: keep the order of the enum.
-  static const std::array<KernelEntry, 4> table = {
-      kernel_detail::wendland_c2_entry(),
-      kernel_detail::wendland_c4_entry(),
-      kernel_detail::cubic_spline_entry(),
-      kernel_detail::quintic_spline_entry(),
-  };
+/// The kernels, indexed by KernelId: the built-in ones in the order of the enum, then those
+/// added by register_kernel.
+struct Registry {
+  std::vector<KernelEntry> entries;
+  std::vector<KernelInfo> infos;
+  void add(KernelEntry entry) {
+    entry.id = static_cast<KernelId>(entries.size());
+    entries.push_back(entry);
+    infos.push_back({entry.id, entry.name, entry.description});
+  }
+};
+
+Registry& registry() {
+  static Registry table = [] {
+    Registry built_in;
+    // One line per kernel file (kernel_<name>.cpp), in the order of the KernelId enum.
+    built_in.add(kernel_detail::wendland_c2_entry());
+    built_in.add(kernel_detail::wendland_c4_entry());
+    built_in.add(kernel_detail::cubic_spline_entry());
+    built_in.add(kernel_detail::quintic_spline_entry());
+    return built_in;
+  }();
   return table;
 }
 
 const KernelEntry& entry(KernelId id) {
-  return entries()[static_cast<int>(id)];
+  return registry().entries[static_cast<std::size_t>(id)];
 }
 
 }  // namespace
 
 const std::vector<KernelInfo>& kernel_registry() {
-  static const std::vector<KernelInfo> infos = [] {
-    std::vector<KernelInfo> list;
-    for (const KernelEntry& e : entries()) list.push_back({e.id, e.name, e.description});
-    return list;
-  }();
-  return infos;
+  return registry().infos;
+}
+
+KernelId register_kernel(const kernel_detail::KernelEntry& kernel) {
+  KernelId existing;
+  if (find_kernel(kernel.name, existing))
+    throw std::logic_error(std::string("kernel '") + kernel.name + "' is registered twice");
+  registry().add(kernel);
+  return registry().infos.back().id;
 }
 
 bool find_kernel(const std::string& name, KernelId& id) {
@@ -47,7 +66,7 @@ bool find_kernel(const std::string& name, KernelId& id) {
 }
 
 const std::string& kernel_name(KernelId id) {
-  return kernel_registry()[static_cast<int>(id)].name;
+  return kernel_registry()[static_cast<std::size_t>(id)].name;
 }
 
 void kernel_values(KernelId kernel, int dimension, const double* r, const double* support_radius,

@@ -5,7 +5,7 @@
 ///   docs/numerics.md). Derivatives: d/dq [t^4 (2q+1)] = -5 q t^3, d/dq [t^3 (1.5q+1)] = -3 q t^2.
 #include <numbers>
 
-#include "kernel_batch.hpp"
+#include "seiche/particles/kernel_definition.hpp"
 
 namespace seiche::kernel_detail {
 namespace {

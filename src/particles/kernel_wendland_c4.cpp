@@ -7,7 +7,7 @@
 ///              d/dq [t^5 (2q^2 + 2.5q + 1)] = -3.5 q t^4 (1 + 2q).
 #include <numbers>
 
-#include "kernel_batch.hpp"
+#include "seiche/particles/kernel_definition.hpp"
 
 namespace seiche::kernel_detail {
 namespace {

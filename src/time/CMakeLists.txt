@@ -11,5 +11,4 @@ add_library(seiche_time
   simulation.cpp
 )
 target_include_directories(seiche_time PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(seiche_time PUBLIC seiche_core seiche_particles seiche_expr seiche_exec seiche_io
-  seiche_case)
+target_link_libraries(seiche_time PUBLIC seiche_core seiche_particles seiche_expr seiche_exec seiche_io)

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "seiche/case/lattice.hpp"
+#include "seiche/particles/lattice.hpp"
 #include "seiche/exec/executor.hpp"
 
 namespace seiche::time {

@@ -125,14 +125,12 @@ RunOutput::RunOutput(const Model& model, const plan::Plan& plan, ParticleStore& 
     const int k = plan.find_field(name);
     return k >= 0 ? executor.store_field(k) : FieldId{-1};
   };
-  // The water volume of diagnostics.csv (product.md): the field `V` when the case has one (the
-  // shallow-water cases: V is the water column's volume, while their SPH measure is the plan area
-  // A), else the SPH measure field.
-  volume_field_ = store_field_named("V");
-  if (volume_field_ < 0) volume_field_ = store_field_named(model.sph.volume_field);
-  velocity_field_ = store_field_named("v");
-  if (velocity_field_ >= 0 && store.field_type(velocity_field_) != FieldType::Vector)
-    velocity_field_ = -1;
+  // The fields of the standard columns come from <sph> (docs/output.md): the volume of fluid
+  // (fluid_volume, e.g. the water column's volume V = A h, else the SPH measure) and the velocity.
+  const SphSettings& sph = model.sph;
+  volume_field_ =
+      store_field_named(sph.fluid_volume_field.empty() ? sph.volume_field : sph.fluid_volume_field);
+  velocity_field_ = sph.velocity_field.empty() ? FieldId{-1} : store_field_named(sph.velocity_field);
 
   std::vector<std::string> columns = standard_diagnostic_columns();
   for (const auto& [name, program] : plan.diagnostics) columns.push_back(name);
@@ -141,10 +139,12 @@ RunOutput::RunOutput(const Model& model, const plan::Plan& plan, ParticleStore& 
   diagnostics_ = std::make_unique<io::CsvWriter>(resume_or_start(
       frames_written, [&] { return io::CsvWriter::resume(table, columns, frames_written); },
       [&] { return io::CsvWriter(table, columns); }));
+  for (const auto& [column, reason] : absent_diagnostics()) diagnostics_->mark_absent(column);
 
   KernelId kernel = KernelId::WendlandC2;
   find_kernel(model.sph.kernel, kernel);
-  probe_settings_ = {kernel, store_field_named(model.sph.radius_field), volume_field_};
+  probe_settings_ = {kernel, store_field_named(model.sph.radius_field),
+                     store_field_named(model.sph.volume_field)};
   for (const Probe& probe : model.probes) {
     std::vector<std::pair<FieldId, int>> probe_columns;
     for (const std::string& name : probe.fields) {
@@ -160,6 +160,25 @@ RunOutput::RunOutput(const Model& model, const plan::Plan& plan, ParticleStore& 
                            frames_written, [&] { return io::CsvWriter::resume(path, names, rows); },
                            [&] { return io::CsvWriter(path, names); })});
   }
+}
+
+std::vector<std::pair<std::string, std::string>> RunOutput::absent_diagnostics() const {
+  std::vector<std::pair<std::string, std::string>> absent;
+  const SphSettings& sph = model_.sph;
+  if (volume_field_ < 0)
+    absent.emplace_back("volume", "field '" +
+                                      (sph.fluid_volume_field.empty() ? sph.volume_field
+                                                                      : sph.fluid_volume_field) +
+                                      "' (<sph fluid_volume> or <sph volume>) is not in the plan");
+  if (velocity_field_ < 0) {
+    const std::string reason =
+        sph.velocity_field.empty()
+            ? "the case names no velocity field (<sph velocity=\"...\">)"
+            : "velocity field '" + sph.velocity_field + "' is not in the plan";
+    absent.emplace_back("kinetic_energy", reason);
+    absent.emplace_back("max_speed", reason);
+  }
+  return absent;
 }
 
 std::string RunOutput::collection_path() const { return directory_ + "/" + model_.name + ".pvd"; }

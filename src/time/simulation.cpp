@@ -80,14 +80,17 @@ bool Simulation::set_up(DiagnosticSink& diagnostics) {
     diagnostics.error(settings.where, "unknown integrator scheme '" + settings.scheme +
                                           "'; allowed are " + join_alternatives(names));
   }
-  if (settings.scheme == "heun") {
-    // Heun keeps one start state per advanced field: a field with rates in two groups is ambiguous.
+  const IntegratorInfo* scheme = find_integrator(settings.scheme);
+  if (scheme != nullptr && scheme->combines_stages) {
+    // One start state per advanced field (IntegratorInfo::combines_stages): rates in two groups
+    // would be ambiguous.
     std::vector<std::pair<int, int>> advanced;  // (set, field)
     for (const plan::GroupPlan& group : plan_.groups)
       for (const auto& [target, rate] : group.rates) {
         const std::pair<int, int> key{group.set, target};
         if (std::find(advanced.begin(), advanced.end(), key) != advanced.end())
-          diagnostics.error(settings.where, "scheme 'heun' needs each field's rate in one group; '" +
+          diagnostics.error(settings.where, "scheme '" + settings.scheme +
+                                                "' needs each field's rate in one group; '" +
                                                 plan_.fields[target].name + "' has rates in several");
         advanced.push_back(key);
       }
@@ -144,7 +147,8 @@ bool Simulation::set_up(DiagnosticSink& diagnostics) {
       if (key == "capped_iterations") capped_iterations_ = std::stoull(value);
   }
 
-  FieldId velocity = field("v");
+  // The wall confinement reflects the normal part of the velocity the case names (<sph velocity>).
+  FieldId velocity = model_.sph.velocity_field.empty() ? FieldId{-1} : field(model_.sph.velocity_field);
   if (velocity >= 0 && store_->field_type(velocity) != FieldType::Vector) velocity = -1;
   context_ = std::make_unique<StepContext>(plan_, *store_, *executor_, walls_.get(), velocity);
   state_fields_ = {store_->position()};
@@ -189,6 +193,8 @@ bool Simulation::set_up(DiagnosticSink& diagnostics) {
     log("particle set '" + store_->set_name(s) + "': " +
         std::to_string(store_->set_end(s) - store_->set_begin(s)) + " particles");
   log("plan:\n" + plan_.describe());
+  for (const auto& [column, reason] : output_->absent_diagnostics())
+    log("diagnostics.csv: column " + column + " is empty: " + reason);
   if (restart)
     log("restart from " + options_.restart_file + " at step " + std::to_string(step_) +
         ", t = " + number_text(time_));

@@ -39,7 +39,7 @@ const std::string full_case = R"(<?xml version="1.0"?>
     <initial field="z">2e-6*(x.x^2 + (x.y/2)^2) - 2</initial>
     <initial field="b"><![CDATA[ z < 0 ? -z : 0 ]]></initial>
   </particles>
-  <particles name="walls" kind="wall" spacing="2*dx">
+  <particles name="walls" spacing="2*dx">
     <polygon vertices="-L,-H; L,-H; 0,H"/>
   </particles>
   <particles name="probe_cloud" spacing="100">
@@ -118,7 +118,6 @@ TEST(CaseReaderGoodCase, ReadsEveryPartOfTheModel) {
   ASSERT_EQ(m.particle_sets.size(), 3u);
   const ParticleSet& water = m.particle_sets[0];
   EXPECT_EQ(water.name, "water");
-  EXPECT_EQ(water.kind, "fluid");
   EXPECT_EQ(water.spacing, 20);
   EXPECT_EQ(water.lattice, "hexagonal");
   EXPECT_EQ(water.jitter, 0.1);
@@ -138,7 +137,6 @@ TEST(CaseReaderGoodCase, ReadsEveryPartOfTheModel) {
   EXPECT_EQ(water.initial_values[1].expression.text, "z < 0 ? -z : 0");  // CDATA unwrapped
   EXPECT_EQ(water.initial_values[1].expression.start.column, 34);
   const ParticleSet& walls = m.particle_sets[1];
-  EXPECT_EQ(walls.kind, "wall");
   EXPECT_EQ(walls.spacing, 40);
   EXPECT_EQ(walls.lattice, "square");
   EXPECT_EQ(walls.jitter, 0.0);
@@ -228,7 +226,6 @@ TEST(CaseReaderGoodCase, AppliesSchemaDefaults) {
   EXPECT_EQ(m.output.frames, 10);
   EXPECT_EQ(m.output.checkpoint_every, 0);
   EXPECT_EQ(m.particle_sets[0].lattice, "square");
-  EXPECT_EQ(m.particle_sets[0].kind, "fluid");
   EXPECT_EQ(m.particle_sets[0].jitter, 0.0);
   EXPECT_EQ(m.particle_sets[0].jitter_seed, 1u);
   EXPECT_EQ(m.groups[0].max_iterations, 1);

@@ -1,6 +1,6 @@
 // Lattice fill: exact counts for boxes, ellipse and polygon counts against brute force and
 // against area / dx^2 within the boundary-layer bound, hexagonal geometry, jitter.
-#include "seiche/case/lattice.hpp"
+#include "seiche/particles/lattice.hpp"
 
 #include <gtest/gtest.h>
 

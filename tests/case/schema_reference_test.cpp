@@ -2,16 +2,47 @@
 // schema generates (regenerate with `seiche_case_reference --update docs/case-format.md`).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
 #include "case_test_support.hpp"
 #include "seiche/case/schema.hpp"
+#include "seiche/particles/kernel.hpp"
+#include "seiche/time/integrator.hpp"
 
 namespace seiche::case_test {
 namespace {
 
 namespace schema = seiche::case_schema;
+
+/// The allowed words of attribute `attribute` of <element> (inside `parent`).
+std::vector<std::string> choices(const char* element, const char* parent, const char* attribute) {
+  const schema::ElementSchema* found = schema::find_element(element, parent);
+  EXPECT_NE(found, nullptr) << element;
+  if (found == nullptr) return {};
+  const schema::AttributeSchema* choice = schema::find_attribute(*found, attribute);
+  EXPECT_NE(choice, nullptr) << element << " " << attribute;
+  if (choice == nullptr) return {};
+  return {choice->allowed.begin(), choice->allowed.end()};
+}
+
+TEST(CaseSchemaRegistries, TheChoiceListsAreTheRegistries) {
+  std::vector<std::string> kernels, integrators;
+  for (const KernelInfo& info : kernel_registry()) kernels.push_back(info.name);
+  for (const time::IntegratorInfo& info : time::integrator_registry())
+    integrators.push_back(info.name);
+  EXPECT_EQ(choices("sph", "case", "kernel"), kernels);
+  EXPECT_EQ(choices("sph", "model", "kernel"), kernels);
+  EXPECT_EQ(choices("integrator", "case", "scheme"), integrators);
+  // A registry holds each name once, and none empty.
+  for (const auto* list : {&kernels, &integrators}) {
+    std::vector<std::string> sorted = *list;
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());
+    for (const std::string& name : sorted) EXPECT_FALSE(name.empty());
+  }
+}
 
 TEST(CaseSchemaReference, DocumentationTableIsUpToDate) {
   std::ifstream in(std::string(SEICHE_SOURCE_DIR) + "/docs/case-format.md");

@@ -163,8 +163,8 @@ const std::vector<BadInput>& bad_inputs() {
         {"      <rate field=\"q\">-k * q</rate>\n",
          "      <equation field=\"q\">max(q, 0)</equation>\n      <rate field=\"q\">-k * q</rate>\n"}},
        "", {"bad.xml:19: error: an <equation> for 'q', which has a <rate> (line 20): scheme 'heun' ends the step "
-            "with the mean of the value before the step and its second stage, so the assignment would not be "
-            "what 'q' becomes; use scheme 'symplectic_euler', or assign another field"}},
+            "with a combination of its stages' values, so the assignment would not be what 'q' becomes; use "
+            "scheme 'symplectic_euler', or assign another field"}},
       {"SecondRootElement", {{"</case>\n", "</case>\n<case dimension=\"1\"/>\n"}}, "",
        {"bad.xml:27: error: a second root element <case> after </case>; a file holds one <case>"}},
       // Empty particle sets, and none at all.

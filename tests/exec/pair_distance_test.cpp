@@ -1,14 +1,18 @@
 /// \brief The fused pair distance of pair stages (src/exec/prepared_code.hpp, PairDistance): the
 /// chain r_c = x_i.c - x_j.c, sum of r_c * r_c, sqrt becomes one block instruction, which must give
 /// bitwise the values of the unfused operations, leave the components usable by the rest of the
-/// code, and stay unfused where an intermediate value is needed elsewhere.
+/// code, and stay unfused where an intermediate value is needed elsewhere. The match is on the
+/// meaning: any order and grouping of the sum, and the compiler's own lowering of a kernel sum.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include <algorithm>
+
 #include "../src/exec/prepared_code.hpp"
 #include "exec/pair_fixture.hpp"
 #include "exec/plan_builder.hpp"
+#include "expr/model_helpers.hpp"
 
 namespace seiche {
 namespace {
@@ -148,6 +152,79 @@ TEST(PairDistance, AChainWhoseSquareIsStoredStaysUnfusedAndCorrect) {
     }
     ASSERT_EQ(fixture.field(kOut)[i], out) << "particle " << i;
     ASSERT_EQ(fixture.field(kGradient, 0)[i], root) << "particle " << i;
+  }
+}
+
+/// out_i = sum_j |r_ij| V_j with the squares summed in the component order `order`, grouped
+/// left to right ((a + b) + c) or right to left (a + (b + c)).
+plan::Stage distance_in_order(const std::vector<int>& order, bool right_grouped) {
+  StageBuilder builder(plan::Stage::Kind::Pair, "distance in another order");
+  builder.set_radius_field(kRadius);
+  std::vector<int> squares;
+  for (int c : order) {
+    const int r = builder.sub(builder.load(kX, c), builder.load_j(kX, c));
+    squares.push_back(builder.mul(r, r));
+  }
+  int sum = -1;
+  if (right_grouped) {
+    for (auto term = squares.rbegin(); term != squares.rend(); ++term)
+      sum = sum < 0 ? *term : builder.add(*term, sum);
+  } else {
+    for (int term : squares) sum = sum < 0 ? term : builder.add(sum, term);
+  }
+  builder.store(builder.mul(builder.op(OpCode::Sqrt, sum), builder.load_j(kVolume)), kOut);
+  return builder.build();
+}
+
+TEST(PairDistance, AnyOrderAndGroupingOfTheSumIsFused) {
+  for (int dimension : {2, 3}) {
+    std::vector<int> order(dimension);
+    for (int c = 0; c < dimension; ++c) order[c] = c;
+    do {
+      for (bool right_grouped : {false, true}) {
+        const plan::Stage stage = distance_in_order(order, right_grouped);
+        ASSERT_EQ(fused_distances(exec::prepare_code(stage), dimension), 1)
+            << "dimension " << dimension << ", order starting " << order[0]
+            << (right_grouped ? ", grouped right" : ", grouped left");
+        // The fused instruction sums in component order: the values are those of the chain in
+        // component order.
+        PairFixture fixture(dimension, dimension == 2 ? 17 : 7, 0.25);
+        fixture.run(stage, 1);
+        const NeighbourList& list = fixture.list();
+        for (std::size_t i = 0; i < list.particle_count(); ++i) {
+          double sum = 0.0;
+          for (std::uint64_t p = list.offsets[i]; p < list.offsets[i + 1]; ++p) {
+            double r[3];
+            const std::uint32_t j = list.neighbours[p];
+            sum += direct_distance(fixture, dimension, i, j, r) * fixture.field(kVolume)[j];
+          }
+          ASSERT_EQ(fixture.field(kOut)[i], sum) << "particle " << i;
+        }
+      }
+    } while (std::next_permutation(order.begin(), order.end()));
+  }
+}
+
+TEST(PairDistance, ACompiledKernelSumIsFused) {
+  // Whatever order the lowering writes |x_i - x_j| in, the compiled plan's pair stage gets the
+  // fused distance: a change of the lowering that disables it fails here.
+  for (int dimension : {1, 2, 3}) {
+    Model model = test::make_model({"q", "V", "R"}, {}, dimension);
+    test::add_single_equation_group(model, "sum(V_j * W(R_i))");
+    DiagnosticSink diagnostics;
+    const std::optional<plan::Plan> compiled = expr::compile_model(model, diagnostics);
+    ASSERT_TRUE(compiled) << diagnostics.format_all();
+    int pair_stages = 0;
+    std::vector<const plan::Program*> programs = {&compiled->output_only};
+    for (const plan::GroupPlan& group : compiled->groups) programs.push_back(&group.body);
+    for (const plan::Program* program : programs)
+      for (const plan::Stage& stage : program->stages) {
+        if (stage.kind != plan::Stage::Kind::Pair) continue;
+        ++pair_stages;
+        EXPECT_EQ(fused_distances(exec::prepare_code(stage), dimension), 1)
+            << "dimension " << dimension << ", stage " << stage.description;
+      }
+    EXPECT_EQ(pair_stages, 1) << "dimension " << dimension;
   }
 }
 

@@ -14,7 +14,7 @@ namespace {
 using namespace seiche::stress_test;
 
 // A jitter that may leave the shape puts 7 of the 1104 particles outside the wall (up to 0.8 % of
-// the semi-axes beyond it); src/case/lattice.cpp keeps every jittered point inside its shape.
+// the semi-axes beyond it); src/particles/lattice.cpp keeps every jittered point inside its shape.
 TEST(JitteredFill, EveryParticleStartsInsideTheShapeItFills) {
   const std::string path =
       std::string(SEICHE_SOURCE_DIR) + "/tests/stress/cases/jittered_ellipse_fill.xml";

@@ -9,3 +9,9 @@ seiche_add_test(time_previous_value_test SOURCES previous_value_test.cpp LIBS se
 seiche_add_test(time_lake_rewrite_bitwise_test SOURCES lake_rewrite_bitwise_test.cpp
   LIBS seiche_time seiche_case)
 seiche_add_test(time_tensor_run_test SOURCES tensor_run_test.cpp LIBS seiche_time seiche_case)
+# A kernel defined in the test through the registry alone; the kernel files' flags
+# (src/particles/CMakeLists.txt) make its batch loops round like the built-in ones.
+seiche_add_test(time_registered_kernel_test SOURCES registered_kernel_test.cpp
+  LIBS seiche_time seiche_case)
+set_source_files_properties(registered_kernel_test.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "case_runner.hpp"
 
@@ -43,6 +46,45 @@ HeatError heat_error(double dx) {
     error.l1_error += area[i] * e;
   }
   return error;
+}
+
+TEST(Heat2d, WithoutAVelocityTheEnergyColumnsAreEmptyAndTheLogSaysWhy) {
+  // heat_2d declares no velocity (<sph velocity>): kinetic_energy and max_speed are empty cells,
+  // the volume column sums the measure V, and run.log states the reason.
+  time::RunOptions options;
+  options.output_directory = scratch_folder("heat_2d_no_velocity");
+  auto simulation = make_simulation(
+      {source_path("xml_cases/heat_2d.xml"), {}, {{"dx", "0.04"}, {"frames", "2"}}}, options);
+  ASSERT_TRUE(simulation);
+  ASSERT_EQ(simulation->run().status, time::RunStatus::Finished);
+  const std::string folder = simulation->output().directory();
+  std::istringstream table(read_text_file(folder + "/diagnostics.csv"));
+  std::string header, row;
+  ASSERT_TRUE(std::getline(table, header));
+  ASSERT_EQ(header.rfind("t,step,dt,particles,volume,kinetic_energy,max_speed", 0), 0u) << header;
+  int rows = 0;
+  while (std::getline(table, row)) {
+    ++rows;
+    std::vector<std::string> cells;
+    std::stringstream cut(row);
+    for (std::string cell; std::getline(cut, cell, ',');) cells.push_back(cell);
+    ASSERT_GE(cells.size(), 7u) << row;
+    EXPECT_FALSE(cells[4].empty()) << "volume: " << row;
+    EXPECT_TRUE(cells[5].empty()) << "kinetic_energy: " << row;
+    EXPECT_TRUE(cells[6].empty()) << "max_speed: " << row;
+    // The volume is the sum of the measure V over the particles.
+    const ParticleStore& store = simulation->store();
+    const double* area = store.component(simulation->field("V"), 0);
+    double total = 0;
+    for (std::size_t i = 0; i < store.set_end(0); ++i) total += area[i];
+    EXPECT_NEAR(std::stod(cells[4]), total, 1e-12 * total) << row;
+  }
+  EXPECT_EQ(rows, 3);
+  const std::string log = read_text_file(folder + "/run.log");
+  EXPECT_NE(log.find("column kinetic_energy is empty: the case names no velocity field"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("column max_speed is empty"), std::string::npos);
 }
 
 TEST(Heat2d, GaussianSpotMatchesTheExactSolutionBetterUnderRefinement) {

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "case_runner.hpp"
-#include "seiche/case/lattice.hpp"
+#include "seiche/particles/lattice.hpp"
 
 namespace seiche::test {
 namespace {

@@ -116,7 +116,7 @@ TEST(RunOutputFiles, EverySetHasItsOwnCollectionAndOnlyTheFirstIsAdvanced) {
   options.output_directory = scratch_folder("two_sets");
   auto simulation = make_simulation(
       {oscillator_case(),
-       {{"  <equations>", "  <particles name=\"anchor\" kind=\"wall\" spacing=\"0.5\">\n"
+       {{"  <equations>", "  <particles name=\"anchor\" spacing=\"0.5\">\n"
                           "    <box lower=\"-3\" upper=\"-2\"/>\n  </particles>\n  <equations>"}},
        {}},
       options);

@@ -121,7 +121,6 @@ struct Shape {
 /// Particles placed on a lattice of spacing `spacing` inside `shape`, with initial values.
 struct ParticleSet {
   std::string name;
-  std::string kind = "fluid";  ///< "fluid" or "wall" (wall particles are not advanced in time)
   Shape shape;
   double spacing = 0.0;
   std::string lattice = "square";  ///< "square" or "hexagonal" (2D)
@@ -144,7 +143,12 @@ struct Boundary {
 struct SphSettings {
   std::string kernel = "wendland_c2";
   std::string radius_field = "R";   ///< support radius field (R = 2h)
-  std::string volume_field = "V";   ///< the measure V_j in grad, div, laplace
+  std::string volume_field = "V";   ///< the measure V_j in grad, div, laplace, and of probes
+  /// Diagnostics (docs/output.md): the vector field whose speed gives kinetic_energy and
+  /// max_speed and whose normal part the wall confinement reflects ("": none, the columns are
+  /// empty), and the field the volume column sums ("": the measure volume_field).
+  std::string velocity_field;
+  std::string fluid_volume_field;
   std::string pair_radius = "i";    ///< which radius a pair uses: "i", "j", "mean", "max"
   SourceLocation where;
 };

@@ -3,7 +3,7 @@
 /// \brief SEICHE_SIMD_CLONES marks a loop function to be compiled three times, for x86-64 with
 /// AVX-512F, with AVX2 and for the baseline, the loader picking the clone the CPU supports (GCC
 /// target_clones: function multiversioning). The executor's block loops (src/exec) and the batch
-/// kernels (src/particles/kernel_batch.hpp) then run 8 (or 4) lanes per instruction where the CPU
+/// kernels (include/seiche/particles/kernel_definition.hpp) then run 8 (or 4) lanes per instruction where the CPU
 /// has them while the binary still runs everywhere (architecture.md: -march only as an opt-in).
 /// Every clone computes every lane with the same IEEE operations, so the results are bitwise the
 /// same on any clone. AVX2 has no FMA; AVX-512F has, and GCC would contract a * b + c into one

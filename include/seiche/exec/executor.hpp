@@ -18,9 +18,12 @@
 /// builds and refinements to stderr when the executor ends.
 ///
 /// The evaluation itself sits behind `Backend`, so a native (generated C++) backend can follow
-/// the bytecode one.
+/// the bytecode one. Compile once, run many: each stage of the plan is checked and prepared by the
+/// backend at its first run and kept for every later one (a program that is not the plan's is
+/// prepared at each run).
 #include <cstdint>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "seiche/expr/plan.hpp"
@@ -39,12 +42,27 @@ struct StageContext {
   int threads;                          ///< OpenMP threads; <= 0: OpenMP's default
 };
 
+/// What a backend keeps of one stage between its runs (made once, by Backend::prepare).
+struct PreparedStage {
+  virtual ~PreparedStage() = default;
+};
+
 class Backend {
  public:
   virtual ~Backend() = default;
-  /// Evaluates `stage` and writes its stores (fields: into fresh arrays then swapped in; a
-  /// reduction: into its scalar slot).
-  virtual void run(const plan::Stage& stage, StageContext& context) = 0;
+  /// Checks `stage` (a malformed one throws std::logic_error) and does once what does not change
+  /// from run to run (for the bytecode: register renumbering, hoisting, superinstructions). The
+  /// context names the store and fields the stage will run on.
+  virtual std::unique_ptr<PreparedStage> prepare(const plan::Stage& stage,
+                                                 const StageContext& context) = 0;
+  /// Evaluates a stage `prepare` made ready and writes its stores (fields: into fresh arrays then
+  /// swapped in; a reduction: into its scalar slot).
+  virtual void run(const plan::Stage& stage, const PreparedStage& prepared,
+                   StageContext& context) = 0;
+  /// prepare, then run: for a stage that runs once.
+  void run(const plan::Stage& stage, StageContext& context) {
+    run(stage, *prepare(stage, context), context);
+  }
   virtual const char* name() const = 0;
 };
 
@@ -89,7 +107,9 @@ class Executor {
   std::uint64_t neighbour_refinements() const { return neighbour_refinements_; }
 
   /// Replaces the evaluation backend (e.g. by a native one); the bytecode backend by default.
-  void set_backend(std::unique_ptr<Backend> backend) { backend_ = std::move(backend); }
+  void set_backend(std::unique_ptr<Backend> backend);
+  /// How many stage preparations ran so far (once per stage of the plan that ran).
+  std::uint64_t stage_preparations() const { return stage_preparations_; }
   const Backend& backend() const { return *backend_; }
 
   const NeighbourList& neighbours() const { return search_.list(); }
@@ -108,6 +128,8 @@ class Executor {
   void mark_stale() {
     if (neighbours_ == NeighbourState::Current) neighbours_ = NeighbourState::Stale;
   }
+  /// Runs one stage with its kept preparation (made at its first run).
+  void run_stage(const plan::Stage& stage, StageContext& context);
   /// The radius field of the first pair stage of the plan's groups (for sorting), or -1.
   int first_radius_field() const;
 
@@ -116,6 +138,9 @@ class Executor {
   GhostBoundary* ghosts_;
   NeighbourSearch search_;
   std::unique_ptr<Backend> backend_;
+  /// Every stage of plan_, with its preparation by backend_ (null until the stage first runs).
+  std::unordered_map<const plan::Stage*, std::unique_ptr<PreparedStage>> prepared_;
+  std::uint64_t stage_preparations_ = 0;
   std::vector<int> store_field_;
   std::vector<double> scalars_;
   /// Invalid: build before use. Stale: positions or radii changed since the lists were made

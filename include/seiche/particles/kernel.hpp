@@ -6,8 +6,8 @@
 ///
 /// R is the support radius (W = 0 for r >= R); the smoothing length is h = R/2 and q = r/h in
 /// [0, 2]. Each kernel is defined in 1, 2 and 3 dimensions, normalised so its integral is 1.
-/// Kernels are selected by name through one registry (kernel_registry.cpp: one line per kernel,
-/// one file per kernel: kernel_<name>.cpp). Evaluation is in batches (one call per block of pairs,
+/// Kernels are selected by name through one registry (kernel_registry.cpp: one line per built-in
+/// kernel, one file per kernel: kernel_<name>.cpp; register_kernel adds others). Evaluation is in batches (one call per block of pairs,
 /// the switch outside the loop, the loop free of branches so that it vectorises), which is what
 /// the bytecode executor needs.
 ///
@@ -24,6 +24,8 @@
 
 namespace seiche {
 
+/// The built-in kernels; kernels added with register_kernel (kernel_definition.hpp) take the ids
+/// after them.
 enum class KernelId : int { WendlandC2, WendlandC4, CubicSpline, QuinticSpline };
 
 struct KernelInfo {

@@ -65,11 +65,17 @@ class TimeIntegrator {
 struct IntegratorInfo {
   std::string name;         ///< the case keyword, e.g. "symplectic_euler"
   std::string description;  ///< one line, for --help and the docs
+  /// The step ends with a combination of stage values (Heun: the mean of the start and the second
+  /// stage): each advanced field keeps one start state, so its rates must come from one group, and
+  /// an <equation> assigning it would be overwritten. The case reader and the driver check both.
+  bool combines_stages = false;
   std::function<std::unique_ptr<TimeIntegrator>()> make;
 };
 
 /// Every integrator, in registry order.
 const std::vector<IntegratorInfo>& integrator_registry();
+/// The registry entry of that keyword, or nullptr when the name is unknown.
+const IntegratorInfo* find_integrator(const std::string& name);
 /// The integrator of that keyword, or nullptr when the name is unknown.
 std::unique_ptr<TimeIntegrator> make_integrator(const std::string& name);
 

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// \brief The particles a run starts from: one store set per ParticleSet of the model, in the
-/// model's order, filled with its lattice (case/lattice.hpp); a set with a Region shape keeps only
+/// model's order, filled with its lattice (particles/lattice.hpp); a set with a Region shape keeps only
 /// the candidate points where its compiled region test (Plan::region_tests) is non-zero.
 /// The memory check happens before (case/read_case, check_particle_memory).
 #include <memory>

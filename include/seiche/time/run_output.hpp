@@ -58,6 +58,9 @@ class RunOutput {
   int frames_written() const { return frames_written_; }
   double last_frame_time() const { return last_frame_time_; }
   const std::string& directory() const { return directory_; }
+  /// The standard diagnostics columns the case gives no field for (written empty), each with the
+  /// reason, for run.log.
+  std::vector<std::pair<std::string, std::string>> absent_diagnostics() const;
   /// The first set's collection, `<dir>/<name>.pvd`.
   std::string collection_path() const;
 

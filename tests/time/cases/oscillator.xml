@@ -26,4 +26,5 @@
     <time_step>step</time_step>
   </integrator>
   <output frames="frames"/>
+  <sph velocity="v"/>
 </case>

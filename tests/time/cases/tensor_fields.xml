@@ -10,7 +10,7 @@
     <parameter name="step" doc="time step, s">0.01</parameter>
   </parameters>
   <domain lower="-0.5, -0.5" upper="1.5, 1.5"/>
-  <sph kernel="wendland_c2" radius="R" volume="V"/>
+  <sph kernel="wendland_c2" radius="R" volume="V" velocity="v"/>
   <fields>
     <field name="V" doc="particle area, m^2"/>
     <field name="R" doc="support radius, m"/>

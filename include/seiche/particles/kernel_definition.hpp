@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// \brief (internal) The batch loops shared by every kernel, and the registry entry a kernel file
-/// provides. A kernel is a "shape" struct with, for each dimension D in 1..3:
+/// \brief How a kernel is defined: the batch loops shared by every kernel, and the registry entry
+/// a kernel file provides. A kernel is a "shape" struct with, for each dimension D in 1..3:
 ///   - `normalisation<D>()`: C_D such that W(r, R) = C_D / R^D * f(q), q = 2 r / R;
 ///   - `value<D>(q)`: f(q), zero for q >= 2;
 ///   - `gradient_over_q<D>(q)`: g(q) = f'(q) / q, finite at q = 0, zero for q >= 2.
@@ -22,7 +22,7 @@ using UniformRadiusBatchFunction = void (*)(const double* r, double support_radi
 
 /// What one kernel file contributes to the registry.
 struct KernelEntry {
-  KernelId id;
+  KernelId id;  ///< set by the registry
   const char* name;
   const char* description;
   BatchFunction values[3];            ///< by dimension - 1
@@ -118,10 +118,23 @@ inline double positive_part(double x) {
   return 0.5 * (x + std::abs(x));
 }
 
-// One line per kernel file (kernel_<name>.cpp); kernel_registry.cpp lists them.
+// One line per built-in kernel file (kernel_<name>.cpp); kernel_registry.cpp lists them.
 KernelEntry wendland_c2_entry();
 KernelEntry wendland_c4_entry();
 KernelEntry cubic_spline_entry();
 KernelEntry quintic_spline_entry();
 
 }  // namespace seiche::kernel_detail
+
+namespace seiche {
+
+/// Adds a kernel defined outside the built-in files (e.g. in a test, or a user's extension) to the
+/// registry and returns its id; cases then select it by its name like any other kernel. Register
+/// before reading a case (e.g. at static initialisation: `const KernelId id = register_kernel(
+/// kernel_detail::make_entry<MyShape>({}, "my_kernel", "..."));`). A name already registered
+/// throws std::logic_error. The kernel's file should be compiled with the flags of
+/// src/particles/CMakeLists.txt (-fno-trapping-math, -ffp-contract=off) to vectorise and round
+/// like the others.
+KernelId register_kernel(const kernel_detail::KernelEntry& kernel);
+
+}  // namespace seiche

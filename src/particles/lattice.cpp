@@ -1,7 +1,7 @@
 // Lattice fill, row by row: for every lattice row (fixed y, z) the shape's extent along x is a set
 // of half-open intervals, and the lattice points inside an interval follow in closed form. The
 // count and the fill share that code, so they agree exactly.
-#include "seiche/case/lattice.hpp"
+#include "seiche/particles/lattice.hpp"
 
 #include <algorithm>
 #include <cmath>
