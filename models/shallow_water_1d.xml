@@ -103,7 +103,7 @@
                  - muscl*0.5*(minmod(r_ij.x*dot(r_ij, gv_i), dot(v_i - v_j, r_ij))
                               + minmod(r_ij.x*dot(r_ij, gv_j), dot(v_i - v_j, r_ij))), 0)
             /(dot(r_ij, r_ij) + 0.000625*(R_i + R_j)^2)
-            *gradW(R_i))
+            *0.5*(gradW(R_i) + gradW(R_j)))
       ]]></rate>
     </group>
     <group name="move">
