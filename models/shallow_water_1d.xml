@@ -44,6 +44,7 @@
     <field name="b_target" doc="prescribed initial depth, m"/>
     <field name="gv" type="vector" doc="velocity gradient d(v.x)/dx, 1/s"/>
     <field name="R0" doc="support radius after calibration, m"/>
+    <field name="M" doc="kernel-gradient normalisation of the start lattice, M = -sum_j A_j r_ij . gradW_ij (1 for the continuous kernel)"/>
   </fields>
   <initial field="z">0</initial>
   <initial field="b_target">initial_depth</initial>
@@ -74,6 +75,7 @@
     <group name="volumes">
       <equation field="V">front ? b_target*A : A*sum(A_j*b_target_j*W(R_i))</equation>
       <equation field="R0">R</equation>
+      <equation field="M">max_all(-sum(A_j*dot(gradW(R_i), r_ij)))</equation>
     </group>
   </initialise>
   <equations>
@@ -96,7 +98,7 @@
          reconstructions, which is O(dx^2) where v is smooth and v_ij . r_ij at a shock. -->
     <group name="momentum">
       <rate field="v"><![CDATA[
-        -0.5*g*sum(V_j*(gradW(R_i) + gradW(R_j)))
+        -0.5*g*sum(V_j*(gradW(R_i)/M_i + gradW(R_j)/M_j))
         + dissipation*alpha*sum(
             V_j/(0.5*(b_i + b_j))*0.5*(sqrt(g*b_i) + sqrt(g*b_j))*0.25*(R_i + R_j)
             *min(dot(v_i - v_j, r_ij)
