@@ -7,13 +7,23 @@
        radius     R_i = 2 hdx A_i, A_i = V_i / b_i, iterated with b (seed eq. 10); with
                   front = 1 capped at R_cap times its initial value, and b floored at b_min
                   (docs/numerics.md: at a thin front b -> 0 and R would grow without bound)
-       momentum   dv_i/dt = -(g/2) sum_j V_j (gradW_ij(R_i) + gradW_ij(R_j))
-                  the variational, momentum-conserving form of -g grad b (Rodriguez-Paz & Bonet
-                  2005, eq. 23, without the grad-h terms), plus D(v): a Monaghan-type artificial
-                  viscosity (Monaghan 1992, eq. 4.1, with c and 1/rho of the shallow-water analogy)
-                  on approaching pairs, acting on the jump between the two states reconstructed
-                  at the pair midpoint with minmod-limited slopes (Monaghan 1997; van Leer 1979):
-                  muscl = 0 gives the plain jump v_ij . r_ij.
+       momentum   dv_i/dt = -(g/(2 M0)) sum_j V_j (gradW_ij(R_i) + gradW_ij(R_j)) + D(v)
+                  The pressure term is the variational, momentum-conserving form of -g grad b
+                  (Rodriguez-Paz & Bonet 2005, eq. 23, without the grad-h terms) with its kernel
+                  gradient normalised by the start lattice's M0 = -sum_j A_j r_ij . gradW_ij
+                  (the 1D kernel-gradient correction of Bonet & Lok 1999, taken once so that
+                  the pair forces stay antisymmetric). On the even lattice M0 = 0.985 at
+                  hdx = 1.5: without it a uniform state carries the momentum flux
+                  0.985 g b^2/2 and every wave runs 0.8 % slow (docs/numerics.md, "Momentum").
+                  D(v) is a Monaghan-type artificial viscosity (Monaghan 1992, eq. 4.1, with c
+                  and 1/rho of the shallow-water analogy) on approaching pairs, acting on the
+                  jump between the two states reconstructed at the pair midpoint with
+                  minmod-limited slopes (Monaghan 1997; van Leer 1979): muscl = 0 gives the
+                  plain jump v_ij . r_ij. Its pair force takes the mean kernel gradient
+                  (gradW_ij(R_i) + gradW_ij(R_j))/2 (Hernquist & Katz 1989's symmetrisation for
+                  unequal smoothing lengths), so that it is antisymmetric: across a strong shock
+                  R falls by hr/hm, and gradW_ij(R_i) alone loses momentum there
+                  (docs/numerics.md, "Dissipation").
        positions  dx/dt = v (symplectic Euler, seed eq. 16) -->
 <model dimension="1" doc="shallow-water SPH in a 1D channel (flat bed), wet or with a dry front">
   <parameters>
@@ -44,7 +54,7 @@
     <field name="b_target" doc="prescribed initial depth, m"/>
     <field name="gv" type="vector" doc="velocity gradient d(v.x)/dx, 1/s"/>
     <field name="R0" doc="support radius after calibration, m"/>
-    <field name="M" doc="kernel-gradient normalisation of the start lattice, M = -sum_j A_j r_ij . gradW_ij (1 for the continuous kernel)"/>
+    <field name="M0" doc="kernel-gradient normalisation of the start lattice, max over the particles of -sum_j A_j r_ij . gradW_ij (1 for the continuous kernel)"/>
   </fields>
   <initial field="z">0</initial>
   <initial field="b_target">initial_depth</initial>
@@ -75,7 +85,10 @@
     <group name="volumes">
       <equation field="V">front ? b_target*A : A*sum(A_j*b_target_j*W(R_i))</equation>
       <equation field="R0">R</equation>
-      <equation field="M">max_all(-sum(A_j*dot(gradW(R_i), r_ij)))</equation>
+      <!-- M0 = -sum_j A_j r_ij . gradW_ij: the factor by which the SPH gradient of a linear
+           field is short on the calibrated lattice (Bonet & Lok 1999, in 1D); one number
+           for the run (the largest: with a front the edge's kernel is cut off). -->
+      <equation field="M0">max_all(-sum(A_j*dot(gradW(R_i), r_ij)))</equation>
     </group>
   </initialise>
   <equations>
@@ -91,14 +104,17 @@
       <equation field="eta">b + z</equation>
       <equation field="gv">grad(v.x)</equation>
     </group>
-    <!-- Momentum. The viscosity is alpha c_ij h_ij (V_j / b_ij) mu_ij gradW_ij with
+    <!-- Momentum. The pressure term is the variational form divided by the lattice's M0. The
+         viscosity is alpha c_ij h_ij (V_j / b_ij) mu_ij gradW_ij with
          mu_ij = min(jump, 0) / (r^2 + 0.01 h_ij^2), h_ij = (R_i + R_j)/4: it acts on
          approaching pairs only. jump = v_ij . r_ij minus the two limited half-slopes
          minmod(r_ij . grad(v)_k r_ij, v_ij . r_ij), k = i, j: the jump of the midpoint
-         reconstructions, which is O(dx^2) where v is smooth and v_ij . r_ij at a shock. -->
+         reconstructions, which is O(dx^2) where v is smooth and v_ij . r_ij at a shock. Both
+         terms are antisymmetric in the pair (the mean of gradW(R_i) and gradW(R_j)), so the
+         momentum changes only by the walls' forces. -->
     <group name="momentum">
       <rate field="v"><![CDATA[
-        -0.5*g*sum(V_j*(gradW(R_i)/M_i + gradW(R_j)/M_j))
+        -0.5*g/M0*sum(V_j*(gradW(R_i) + gradW(R_j)))
         + dissipation*alpha*sum(
             V_j/(0.5*(b_i + b_j))*0.5*(sqrt(g*b_i) + sqrt(g*b_j))*0.25*(R_i + R_j)
             *min(dot(v_i - v_j, r_ij)

@@ -19,6 +19,13 @@ if(SEICHE_BUILD_BENCH)
     LABELS swe)
   add_dependencies(swe_dam_break_test seiche)
 
+  # Every depth ratio of issue 22 at N = 100 ... 800: 16 runs, minutes on the shared machine.
+  seiche_add_test(swe_dam_break_ratios_test
+    SOURCES dam_break_ratios_test.cpp
+    LIBS seiche_swe_test_run seiche_test_support seiche_reference_fv1d
+    LABELS long)
+  add_dependencies(swe_dam_break_ratios_test seiche)
+
   seiche_add_test(swe_lake_gyres_test
     SOURCES lake_gyres_test.cpp lake_measures.cpp
     LIBS seiche_swe_test_run seiche_test_support seiche_reference_lake

@@ -70,8 +70,8 @@ TEST(SweDamBreakDry, RelativeL1UnderTwoPercentAt400ParticlesAndFallingWithResolu
   EXPECT_LT(previous, 0.02);
 }
 
-// docs/numerics.md trap 4: the thin tip lags the exact front. Reported above; asserted here only in
-// the sense that the front particle is behind the exact front and gets closer with resolution.
+// docs/numerics.md trap 4: the thin tip lags the exact front. The front particle is behind the exact
+// front, gets closer with resolution, and at 400 particles is within 0.8 m of it (issue 22).
 TEST(SweDamBreakDry, FrontParticleLagsRitterFrontLessWithResolution) {
   double previous_lag = 1e300;
   for (int particles : kColumnParticles) {
@@ -81,6 +81,7 @@ TEST(SweDamBreakDry, FrontParticleLagsRitterFrontLessWithResolution) {
     EXPECT_LT(lag, previous_lag) << particles << " particles";
     previous_lag = lag;
   }
+  EXPECT_LT(previous_lag, 0.8) << "front lag at 400 particles";
 }
 
 }  // namespace

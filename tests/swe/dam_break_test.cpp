@@ -145,4 +145,24 @@ TEST(SweDamBreak, MusclDissipationHasSmallerL1ThanPlainJumps) {
   }
 }
 
+// docs/numerics.md "Momentum" and "Dissipation": every pair force is antisymmetric, so the channel's
+// momentum sum_i V_i v_i changes only by the walls' pressure forces, g (hl^2 - hr^2)/2 per unit time
+// while the waves have not reached the walls; the lattice normalisation M0 makes the wall force of a
+// uniform state g b^2/2. At a strong ratio (hr/hl = 0.05, where R falls twentyfold across the shock)
+// the momentum at t_end is within 0.5 % of t g (hl^2 - hr^2)/2.
+TEST(SweDamBreak, MomentumGrowsByTheWallForcesAtAStrongRatio) {
+  const double hl = 1.0, hr = 0.05, g = 9.81;
+  const swe_test::RunResult& run = swe_test::run_case_once(
+      "dam_break_1d", {{"hr", "0.05"}, {"N", "200"}}, "dam_break_1d_hr0.05_N200_momentum");
+  ASSERT_EQ(run.exit_code, 0) << run.errors;
+  const swe_test::Table table = swe_test::read_table(run.folder + "/diagnostics.csv");
+  const std::vector<double> time = table.column("t"), momentum = table.column("momentum");
+  ASSERT_GE(time.size(), 2u);
+  EXPECT_NEAR(time.back(), kEndTime, 1e-12);
+  const double exact = time.back() * 0.5 * g * (hl * hl - hr * hr);
+  std::printf("dam_break_1d hr/hl = 0.05, N = 200: momentum %.6f, t g (hl^2 - hr^2)/2 = %.6f "
+              "(%+.3f %%)\n", momentum.back(), exact, 100 * (momentum.back() / exact - 1));
+  EXPECT_NEAR(momentum.back(), exact, 0.005 * exact);
+}
+
 }  // namespace
