@@ -21,6 +21,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(muparser REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(VTK 9 REQUIRED COMPONENTS IOXML CommonCore CommonDataModel)
+find_package(GDAL CONFIG REQUIRED)  # Debian libgdal-dev: GDAL::GDAL
 
 # Flags shared by every target of the project (an interface target, not global flags).
 add_library(seiche_flags INTERFACE)
@@ -35,6 +36,7 @@ if(SEICHE_SANITIZE)
 endif()
 
 add_subdirectory(src/core)
+add_subdirectory(src/gis)
 add_subdirectory(src/particles)
 add_subdirectory(src/expr)
 add_subdirectory(src/exec)

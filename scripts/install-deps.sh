@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libmuparser-dev libtinyxml2-dev libvtk9-dev
+  libeigen3-dev libmuparser-dev libtinyxml2-dev libvtk9-dev libgdal-dev
   libgtest-dev libgmock-dev libbenchmark-dev libomp-dev
   python3 python3-matplotlib python3-numpy python3-vtk9
 )

@@ -47,10 +47,13 @@ std::optional<CompiledCase> compile_case(const CommandLine& line) {
   if (model) plan = expr::compile_model(*model, diagnostics);
   print_diagnostics(diagnostics);
   if (!model || !plan) return std::nullopt;
-  // The hash covers the model file too: a checkpoint of another model's run is refused.
+  // The hash covers the model file and the data files (rasters, shorelines) too: a checkpoint
+  // of a run with another model or other data is refused.
   std::string hashed = *text;
   if (!model->model_source.file.empty())
     hashed += read_text_file(model->model_source.file, reason).value_or("");
+  for (const std::string& file : model->data_files)
+    hashed += std::string(1, '\0') + read_text_file(file, reason).value_or("");
   return CompiledCase{std::move(*model), std::move(*plan), case_hash(hashed, overrides)};
 }
 

@@ -9,6 +9,7 @@ add_library(seiche_case
   parameter_scope.cpp
   particle_memory.cpp
   read_declarations.cpp
+  read_gis_files.cpp
   read_groups.cpp
   read_limits.cpp
   read_output.cpp
@@ -20,7 +21,7 @@ add_library(seiche_case
   xml_source_map.cpp
 )
 target_include_directories(seiche_case PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(seiche_case PUBLIC seiche_core PRIVATE tinyxml2::tinyxml2 muparser::muparser)
+target_link_libraries(seiche_case PUBLIC seiche_core PRIVATE seiche_gis tinyxml2::tinyxml2 muparser::muparser)
 # Model files are found in the source tree's models/ and in the installed share/seiche/models.
 include(GNUInstallDirs)
 target_compile_definitions(seiche_case PRIVATE

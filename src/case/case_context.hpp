@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "gis_inputs.hpp"
 #include "parameter_scope.hpp"
 #include "seiche/case/schema.hpp"
 #include "seiche/core/diagnostics.hpp"
@@ -43,6 +44,8 @@ class CaseContext {
   DiagnosticSink& diagnostics() { return diagnostics_; }
   ParameterScope& parameters() { return parameters_; }
   int dimension = 2;
+  /// The case's GIS files and their coordinate systems (gis_inputs.hpp).
+  GisInputs gis;
 
   // --- positions and messages ---
   SourceLocation where(const Element* element) const;

@@ -91,6 +91,7 @@ const Element* merge_case_with_model(const Element* case_root, const Element* mo
   Element* root = merged.InsertEndChild(merged.NewElement("case"))->ToElement();
   context.alias(root, case_root);
   root->SetAttribute("dimension", context.word(model_root, "dimension").c_str());
+  if (const char* crs = case_root->Attribute("crs")) root->SetAttribute("crs", crs);
   for (const char* name : kModelOnly)
     if (const Element* element = child(case_root, name))
       context.error(element, std::string("<") + name + "> belongs in the model: this case uses " +
@@ -98,6 +99,7 @@ const Element* merge_case_with_model(const Element* case_root, const Element* mo
                                  "gives geometry, parameter values, outputs and probes)");
 
   merge_parameters(root, case_root, model_root, merged, context);
+  append_children(root, case_root, "raster", merged, context);
   append_children(root, case_root, "domain", merged, context);
   append_children(root, model_root, "sph", merged, context);
   merge_fields(root, case_root, model_root, merged, context);

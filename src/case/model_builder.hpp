@@ -12,6 +12,11 @@ namespace seiche::case_reader {
 /// <parameters>, in order, with the --set overrides applied by name (read_parameters.cpp).
 void read_parameters(const Element* root, const CaseOverrides& overrides, CaseContext& context,
                      Model& model);
+/// <case crs="...">, then <raster>s: data functions of the model (read_gis_files.cpp).
+void read_case_crs(const Element* root, CaseContext& context);
+void read_rasters(const Element* root, CaseContext& context, Model& model);
+/// After the shapes: the CRS of every file read, and Model::data_files (read_gis_files.cpp).
+void finish_gis_inputs(CaseContext& context, Model& model);
 /// <domain>, <fields> and <sph> (read_declarations.cpp).
 void read_declarations(const Element* root, CaseContext& context, Model& model);
 /// <particles> with their shapes and initial values (read_particles.cpp); also reads a Shape for

@@ -72,6 +72,13 @@ void read_declarations(const Element* root, CaseContext& context, Model& model) 
                                        "); an expression could not tell them apart");
         continue;
       }
+      if (const DataFunctionDecl* data = model.find_data_function(name)) {
+        context.error_at_attribute(element, "name",
+                                   "field '" + name + "' has the name of a raster (" +
+                                       file_and_line(data->where) + "); an expression could not "
+                                       "tell them apart");
+        continue;
+      }
       FieldDecl field;
       field.name = name;
       const std::string type = context.word(element, "type");

@@ -36,6 +36,32 @@ bool bounding_box(const Shape& shape, int dimension, Vector3& lower, Vector3& up
   return false;
 }
 
+/// <polygon vertices="...">; the attributes that choose a file's feature need file=.
+bool read_polygon_vertices(const Element* element, CaseContext& context, Shape& shape) {
+  for (const char* attribute : {"layer", "feature", "field", "value", "crs"})
+    if (context.present(element, attribute)) {
+      context.error_at_attribute(element, attribute,
+                                 std::string("attribute '") + attribute + "' of <polygon> chooses "
+                                 "what to read from a file: it needs file=\"...\"");
+      return false;
+    }
+  if (!context.present(element, "vertices")) {
+    context.error(element, "<polygon> needs its vertices: vertices=\"x,y; x,y; x,y\" or "
+                           "file=\"shore.geojson\" (a vector file)");
+    return false;
+  }
+  const auto vertices = context.points(element, "vertices");
+  if (!vertices) return false;
+  if (vertices->size() < 3) {
+    context.error_at_attribute(element, "vertices",
+                               "<polygon> needs at least 3 vertices, it has " +
+                                   std::to_string(vertices->size()));
+    return false;
+  }
+  for (const Vector3& vertex : *vertices) shape.vertices.push_back({vertex[0], vertex[1]});
+  return true;
+}
+
 }  // namespace
 
 std::optional<Shape> read_shape(const Element* owner, CaseContext& context, const Model& model) {
@@ -73,23 +99,20 @@ std::optional<Shape> read_shape(const Element* owner, CaseContext& context, cons
       context.error(element, "<polygon> needs a 2D case (this one is " + std::to_string(dimension) + "D)");
       return std::nullopt;
     }
-    const auto vertices = context.points(element, "vertices");
-    if (!vertices) return std::nullopt;
-    if (vertices->size() < 3) {
-      context.error_at_attribute(element, "vertices",
-                                 "<polygon> needs at least 3 vertices, it has " +
-                                     std::to_string(vertices->size()));
+    if (context.present(element, "file")) {
+      if (!read_polygon_file(element, context, model, shape)) return std::nullopt;
+    } else if (!read_polygon_vertices(element, context, shape)) {
       return std::nullopt;
     }
     double twice_area = 0;
-    for (std::size_t k = 0; k < vertices->size(); ++k) {
-      const Vector3& a = (*vertices)[k];
-      const Vector3& b = (*vertices)[(k + 1) % vertices->size()];
+    for (std::size_t k = 0; k < shape.vertices.size(); ++k) {
+      const auto& a = shape.vertices[k];
+      const auto& b = shape.vertices[(k + 1) % shape.vertices.size()];
       twice_area += a[0] * b[1] - b[0] * a[1];  // shoelace formula
-      shape.vertices.push_back({a[0], a[1]});
     }
     if (twice_area == 0) {
-      context.error_at_attribute(element, "vertices", "<polygon> encloses no area");
+      context.error_at_attribute(element, context.present(element, "file") ? "file" : "vertices",
+                                 "<polygon> encloses no area");
       return std::nullopt;
     }
   } else {
@@ -127,7 +150,15 @@ void read_particle_sets(const Element* root, CaseContext& context, Model& model)
         set.jitter_seed = static_cast<unsigned>(*seed);
     }
     const std::optional<Shape> shape = read_shape(element, context, model);
-    if (shape) {
+    if (shape && !shape->holes.empty()) {
+      // Filling around islands comes with polygon walls (issue 15); until then a fill would put
+      // particles on the islands.
+      context.error(child(element, "polygon"),
+                    "the polygon of particle set '" + set.name + "' has " +
+                        std::to_string(shape->holes.size()) + " interior ring" +
+                        (shape->holes.size() == 1 ? "" : "s") + " (islands), and a lattice fill "
+                        "around islands is not supported yet; use a polygon without islands");
+    } else if (shape) {
       set.shape = *shape;
       Vector3 lower, upper;
       if (bounding_box(set.shape, context.dimension, lower, upper)) {

@@ -43,7 +43,12 @@ std::vector<ElementSchema> make_elements() {
         optional("model", T::Text, "",
                  "The model the case uses: a name NAME (the file NAME.xml, looked up beside the "
                  "case, then in SEICHE_MODEL_PATH, then in the models/ folder) or a path ending "
-                 "in .xml, relative to the case file.")}},
+                 "in .xml, relative to the case file."),
+        optional("crs", T::Text, "",
+                 "The coordinate reference system of the case's coordinates (e.g. EPSG:32633, "
+                 "projected, in metres): every raster must be in it, and shoreline files in "
+                 "another CRS are reprojected into it. Without it, every file must be in one "
+                 "projected CRS in metres (docs/real-lakes.md).")}},
       {"model", {}, Occurs::Once, "", Content::Empty,
        "The root element of a model file: parameters, inputs, fields, initial values, equation "
        "groups, limits, diagnostics and the integrator, for cases to use.",
@@ -68,6 +73,17 @@ std::vector<ElementSchema> make_elements() {
        "In a case with a model: the value of one of the model's parameters (a parameter "
        "expression) or inputs (an expression), replacing its default.",
        {required("name", T::Name, "The model parameter or input it sets.")}},
+
+      {"raster", {"case"}, Occurs::Many, "", Content::Empty,
+       "A raster file (GeoTIFF, ESRI ASCII grid, anything GDAL reads) that every expression may "
+       "sample by its name: `NAME(x)` is the band's value at the 2D position x, bilinear between "
+       "cell centres, no-data cells left out (docs/real-lakes.md). 2D cases only.",
+       {required("name", T::Name, "The name expressions call it by (not a parameter's, an input's or a field's)."),
+        required("file", T::Text, "The raster file, relative to the case file's folder."),
+        optional("band", T::Integer, "1", "The band sampled (from 1).", Bound::AtLeastOne),
+        optional("crs", T::Text, "",
+                 "The CRS of a file that carries none (an ESRI ASCII grid without .prj), e.g. "
+                 "EPSG:23700.")}},
 
       {"domain", {"case"}, Occurs::Once, "", Content::Empty,
        "The box every particle must stay in (a particle leaving it stops the run).",
@@ -113,8 +129,21 @@ std::vector<ElementSchema> make_elements() {
        {required("centre", T::Vector, "Its centre."),
         required("semi_axes", T::Vector, "Its semi-axes along x, y, z.", Bound::Positive)}},
       {"polygon", {"particles"}, Occurs::Optional, "shape", Content::Empty,
-       "A simple polygon (2D only), vertices in either orientation.",
-       {required("vertices", T::Points, "At least three vertices: \"x,y; x,y; x,y\".")}},
+       "A simple polygon (2D only), vertices in either orientation: written in the case "
+       "(`vertices`) or read from a vector file (`file`: a shoreline, its interior rings the "
+       "islands).",
+       {optional("vertices", T::Points, "", "At least three vertices: \"x,y; x,y; x,y\" (or give `file`)."),
+        optional("file", T::Text, "",
+                 "A vector file (GeoJSON, Shapefile, GeoPackage, anything GDAL reads), relative to "
+                 "the case file's folder: the polygon is one of its features (docs/real-lakes.md)."),
+        optional("layer", T::Text, "", "With `file`: the layer (default: the file's only one)."),
+        optional("feature", T::Integer, "",
+                 "With `file`: the feature's position in the layer, from 0 (default: the layer's "
+                 "only feature).", Bound::NonNegative),
+        optional("field", T::Text, "",
+                 "With `file`: choose the feature whose attribute `field` is `value` instead."),
+        optional("value", T::Text, "", "With `field`: the attribute value of the feature."),
+        optional("crs", T::Text, "", "With `file`: the CRS of a file that carries none.")}},
       {"region", {"particles"}, Occurs::Optional, "shape", Content::Expression,
        "The domain box's lattice points where the expression (of `x` and parameters) is non-zero.",
        {}},

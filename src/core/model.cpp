@@ -49,4 +49,10 @@ const FieldDecl* Model::find_field(const std::string& name) const {
   return nullptr;
 }
 
+const DataFunctionDecl* Model::find_data_function(const std::string& name) const {
+  for (const DataFunctionDecl& function : data_functions)
+    if (function.name == name) return &function;
+  return nullptr;
+}
+
 }  // namespace seiche

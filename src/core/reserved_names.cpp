@@ -12,7 +12,7 @@ std::string reserved_name_reason(const std::string& name) {
       "sum",      "grad",  "div",    "laplace", "grad_corrected", "div_corrected", "W",
       "gradW",    "vec",   "dot",    "norm",    "min_all",        "max_all",       "sum_all",
       "mean_all", "r_ij",  "tensor", "outer",   "transpose",      "det",           "adjugate",
-      "inverse",  "trace", "previous"};
+      "inverse",  "trace", "previous", "minmod"};
   for (const char* reserved : operators)
     if (name == reserved) return "'" + name + "' is an operator of the expression language";
   // The wall-image terms of pair terms, and the field names whose _j they would shadow.

@@ -1,6 +1,7 @@
 add_library(seiche_exec
   arithmetic.cpp
   check_stage.cpp
+  data_failure.cpp
   prepared_code.cpp
   pointwise_stage.cpp
   pair_stage.cpp

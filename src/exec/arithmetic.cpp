@@ -184,6 +184,9 @@ SEICHE_SIMD_CLONES bool run_arithmetic(const plan::Instruction& in, RegisterBloc
     case OpCode::LoadScalar:
     case OpCode::KernelValue:
     case OpCode::KernelGradientFactor:
+    case OpCode::Data1:
+    case OpCode::Data2:
+    case OpCode::Data3:
       return false;
   }
   return false;

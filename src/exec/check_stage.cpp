@@ -45,6 +45,10 @@ void check_stage(const plan::Stage& stage, const StageContext& context) {
       fail(stage, k, "particle load in a scalar stage");
     if (in.op == OpCode::LoadField || in.op == OpCode::LoadFieldJ)
       check_field(stage, k, in.field, in.component, context);
+    const bool data = in.op == OpCode::Data1 || in.op == OpCode::Data2 || in.op == OpCode::Data3;
+    if (data && (context.data_functions == nullptr || in.slot < 0 ||
+                 in.slot >= static_cast<int>(context.data_functions->size())))
+      fail(stage, k, "data function " + std::to_string(in.slot) + " out of range");
     if (in.op == OpCode::LoadScalar &&
         (in.slot < 0 || in.slot >= static_cast<int>(context.scalars.size())))
       fail(stage, k, "scalar slot out of range");

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -132,11 +133,30 @@ void Executor::run(const plan::Program& program) {
       }
       list = &search_.list();
     }
-    StageContext context{store_, list, store_field_, scalars_, threads_};
+    StageContext context{store_, list, store_field_, scalars_, threads_, &plan_.data_functions,
+                         &data_failures_};
     backend_->run(stage, context);
+    throw_data_failure();
     for (const plan::Store& written : stage.stores)
       if (written.field == 0 || written.field == neighbours_radius_field_) mark_stale();
   }
+}
+
+void Executor::throw_data_failure() {
+  const std::optional<exec::DataFailureLog::Entry> failure = data_failures_.take();
+  if (!failure) return;
+  const plan::PlanDataFunction& data = plan_.data_functions.at(failure->function);
+  std::ostringstream text;
+  text.precision(10);
+  text << data.function->describe() << " has no value";
+  if (failure->particle != exec::DataFailureLog::kNoParticle) {
+    text << " for particle id " << store_.ids()[failure->particle] << " at position (";
+    for (int a = 0; a < store_.dimension(); ++a)
+      text << (a ? ", " : "") << store_.component(store_.position(), a)[failure->particle];
+    text << ")";
+  }
+  text << ": " << data.function->why_undefined(failure->point.data());
+  throw exec::DataFunctionFailure(text.str(), data.where);
 }
 
 int Executor::run_group(const plan::GroupPlan& group, bool& converged) {

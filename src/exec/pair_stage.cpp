@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "data_call.hpp"
 #include "particle_block.hpp"
 #include "prepared_code.hpp"
 #include "register_block.hpp"
@@ -269,6 +270,15 @@ void run_pair_block(const PreparedCode& prepared, const PairSources& sources,
         if (aliased) std::copy(out, out + lanes, dst);
         break;
       }
+      case OpCode::Data1:
+      case OpCode::Data2:
+      case OpCode::Data3:
+        run_data_call(in, registers, lanes, context, [&block](int lane) {
+          int r = 0;  // the run holding the lane: only looked up on a failure
+          while (block.run_start[r + 1] <= lane) ++r;
+          return static_cast<std::size_t>(block.run_particle[r]);
+        });
+        break;
       default:  // uniform loads were hoisted by prepare_code
         break;
     }

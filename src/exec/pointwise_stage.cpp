@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "data_call.hpp"
 #include "particle_block.hpp"
 #include "register_block.hpp"
 #include "stage_runners.hpp"
@@ -39,6 +40,11 @@ void run_particle_block(const PreparedCode& prepared, const ResolvedLoads& loads
       }
       case OpCode::LoadScalar:
         std::fill(dst, dst + lanes, context.scalars[in.slot]);
+        break;
+      case OpCode::Data1:
+      case OpCode::Data2:
+      case OpCode::Data3:
+        run_data_call(in, registers, lanes, context, [first](int l) { return first + l; });
         break;
       default:  // excluded by check_stage
         break;

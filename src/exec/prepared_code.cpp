@@ -40,8 +40,10 @@ int operand_count_of(plan::OpCode op) {
     case OpCode::Maximum:
     case OpCode::Atan2:
     case OpCode::Minmod:
+    case OpCode::Data2:
       return 2;
     case OpCode::Select:
+    case OpCode::Data3:
       return 3;
     default:
       return 1;

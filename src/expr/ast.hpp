@@ -44,6 +44,7 @@ enum class Resolution {
   KernelValue, KernelGradient,  ///< W(radius), gradW(radius)
   ImageFlag, ImageOffset, OwnImage,  ///< image_j, image_offset_j, own_image_ij (wall_images.hpp)
   Previous,     ///< previous(f) in an iterated group: `field` is f (previous_values.hpp)
+  DataFunction, ///< a call of a case's data function (a raster): `data_function`
 };
 
 struct NeighbourOperator;
@@ -72,6 +73,7 @@ struct Node {
   unsigned dependence = kConstant;
   Resolution resolution = Resolution::None;
   int field = -1;      ///< Field / FieldAtJ: plan field index
+  int data_function = -1;  ///< DataFunction: index into Symbols::data_functions
   /// Component: the index of the component (a vector's 0, 1, 2; a tensor's T.ab: a d + b), or of
   /// the row (T.a, a vector: then `type` is Vector).
   int component = 0;

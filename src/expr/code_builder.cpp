@@ -78,6 +78,19 @@ Register CodeBuilder::kernel(OpCode op, KernelId kernel, Register distance, Regi
   return append(in);
 }
 
+Register CodeBuilder::data_call(int function, const std::vector<Register>& components) {
+  static const OpCode by_count[] = {OpCode::Data1, OpCode::Data2, OpCode::Data3};
+  if (components.empty() || components.size() > 3)
+    throw std::logic_error("a data function call takes 1 to 3 scalar components");
+  Instruction in;
+  in.op = by_count[components.size() - 1];
+  in.slot = function;
+  in.a = components[0];
+  if (components.size() > 1) in.b = components[1];
+  if (components.size() > 2) in.c = components[2];
+  return append(in);
+}
+
 Register CodeBuilder::op(OpCode op, Register a, Register b, Register c) {
   const int operands = plan::operand_count(op);
   Instruction in;
@@ -111,6 +124,9 @@ Register CodeBuilder::emit(Instruction in) {
     case OpCode::LoadScalar: return append(in);
     case OpCode::KernelValue:
     case OpCode::KernelGradientFactor: return kernel(in.op, in.kernel, in.a, in.b);
+    case OpCode::Data1: return data_call(in.slot, {in.a});
+    case OpCode::Data2: return data_call(in.slot, {in.a, in.b});
+    case OpCode::Data3: return data_call(in.slot, {in.a, in.b, in.c});
     default: return op(in.op, in.a, in.b, in.c);
   }
 }

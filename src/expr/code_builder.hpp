@@ -8,6 +8,7 @@
 /// becomes a Constant with the value the executor would compute (fold.cpp).
 #include <cstdint>
 #include <map>
+#include <stdexcept>
 #include <tuple>
 #include <vector>
 
@@ -29,6 +30,9 @@ class CodeBuilder {
   Register load_id();
   Register load_scalar(int slot);
   Register kernel(plan::OpCode op, KernelId kernel, Register distance, Register support_radius);
+  /// A call of data function `function` (Plan::data_functions) of 1 to 3 scalar components;
+  /// never folded (its value is the data's), repeated calls shared.
+  Register data_call(int function, const std::vector<Register>& components);
   /// An arithmetic or function opcode (operand_count(op) of a, b, c are read).
   Register op(plan::OpCode op, Register a, Register b = 0, Register c = 0);
 

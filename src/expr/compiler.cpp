@@ -215,6 +215,10 @@ class ModelCompiler {
     symbols_.radius_field = model_.sph.radius_field;
     symbols_.volume_field = model_.sph.volume_field;
     symbols_.pair_radius = model_.sph.pair_radius;
+    for (const DataFunctionDecl& data : model_.data_functions) {
+      symbols_.data_functions.push_back({data.name, data.function->arguments(), data.function->describe()});
+      plan_.data_functions.push_back({data.name, data.function, data.where});
+    }
     declare_inputs();
   }
 

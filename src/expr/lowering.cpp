@@ -169,6 +169,12 @@ std::vector<Register> Lowering::lower_call(const Node& node, CodeBuilder& code, 
       return gradient;
     }
     case Resolution::Reduction: return {code.load_scalar(reduction(node, set, out))};
+    case Resolution::DataFunction: {
+      std::vector<Register> components;
+      for (std::size_t k = 0; k < node.children.size(); ++k)
+        for (Register r : argument(k)) components.push_back(r);
+      return {code.data_call(node.data_function, components)};
+    }
     case Resolution::PairSum: {
       std::vector<Register> loads;
       for (const auto& [field, component] : pair_sum(node, set, {}, out))

@@ -14,6 +14,8 @@ int operand_count(OpCode op) {
     case OpCode::GreaterEqual: case OpCode::Equal: case OpCode::NotEqual: case OpCode::And:
     case OpCode::Or: case OpCode::Minimum: case OpCode::Maximum: case OpCode::Atan2: case OpCode::Minmod: return 2;
     case OpCode::Select: return 3;
+    case OpCode::Data2: return 2;
+    case OpCode::Data3: return 3;
     default: return 1;
   }
 }
@@ -66,6 +68,9 @@ const char* opcode_name(OpCode op) {
     case OpCode::Atanh: return "atanh";
     case OpCode::Atan2: return "atan2";
     case OpCode::Minmod: return "minmod";
+    case OpCode::Data1:
+    case OpCode::Data2:
+    case OpCode::Data3: return "data";
   }
   return "?";
 }

@@ -89,6 +89,11 @@ std::string Plan::describe() const {
     out << ")";
   }
   out << "\n";
+  if (!data_functions.empty()) {
+    out << "data functions:";
+    for (const PlanDataFunction& data : data_functions) out << "\n  " << data.function->describe();
+    out << "\n";
+  }
   for (std::size_t s = 0; s < region_tests.size(); ++s)
     describe_program(out, *this, "region test of set " + std::to_string(s), region_tests[s]);
   for (const GroupPlan& group : initial) describe_program(out, *this, "initial: " + group.name, group.body);

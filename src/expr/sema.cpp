@@ -18,6 +18,12 @@ int Symbols::find_field(const std::string& name) const {
   return -1;
 }
 
+int Symbols::find_data_function(const std::string& name) const {
+  for (std::size_t k = 0; k < data_functions.size(); ++k)
+    if (data_functions[k].name == name) return static_cast<int>(k);
+  return -1;
+}
+
 const std::vector<std::string>& pair_radius_rules() {
   static const std::vector<std::string> rules{"i", "j", "mean", "max"};
   return rules;
@@ -150,6 +156,9 @@ class Checker {
     }
     if (name == "id_i" || name == "id_j")
       return error(node.offset, "the particle id is not available inside a pair term");
+    if (const int data = symbols_.find_data_function(name); data >= 0)
+      return error(node.offset, "'" + name + "' is " + symbols_.data_functions[data].description +
+                                    ": call it as " + name + "(" + argument_names(data) + ")");
     std::string message = "unknown name '" + name + "'";
     const std::string suggestion = closest_match(name, name_candidates(context));
     if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
@@ -285,6 +294,8 @@ class Checker {
       return argument_ok ? ValueType::Scalar : ValueType::Invalid;
     }
     if (name == "previous") return check_previous(node, context);
+    if (const int data = symbols_.find_data_function(name); data >= 0)
+      return check_data_call(node, context, data);
     if (const AlgebraFunction* algebra = find_algebra_function(name)) {
       node.resolution = algebra->resolution;
       const bool ok = no_keywords(node) & arity(node, algebra->arity < 0 ? symbols_.dimension : algebra->arity);
@@ -335,10 +346,41 @@ class Checker {
     for (const auto& f : kPointwiseFunctions) names.push_back(f.name);
     for (const auto& r : kReductions) names.push_back(r.name);
     for (const NeighbourOperator* op : neighbour_operators()) names.push_back(op->name);
+    for (const auto& data : symbols_.data_functions) names.push_back(data.name);
     std::string message = "unknown function '" + name + "'";
     const std::string suggestion = closest_match(name, names);
     if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
     return error(node.offset, message);
+  }
+
+  /// "x" for a function of a position, "t" for one of a scalar: how a call is written.
+  std::string argument_names(int data) const {
+    std::string names;
+    for (const DataFunction::Argument& argument : symbols_.data_functions[data].arguments)
+      names += std::string(names.empty() ? "" : ", ") + (argument.components > 1 ? "x" : "t");
+    return names;
+  }
+
+  /// A call of a data function: its arguments, each a scalar or a vector of the size it needs,
+  /// in any context (a position at j in a pair term: depth_map(x_j)).
+  ValueType check_data_call(Node& node, Context context, int data) {
+    const auto& symbol = symbols_.data_functions[data];
+    node.resolution = Resolution::DataFunction;
+    node.data_function = data;
+    if (!(no_keywords(node) & arity(node, static_cast<int>(symbol.arguments.size()))))
+      return ValueType::Invalid;
+    if (!arguments(node, context, ValueType::Invalid)) return ValueType::Invalid;
+    for (std::size_t k = 0; k < symbol.arguments.size(); ++k) {
+      const DataFunction::Argument& wanted = symbol.arguments[k];
+      const Node& given = *node.children[k];
+      const bool fits = wanted.components == 1
+                            ? given.type == ValueType::Scalar
+                            : given.type == ValueType::Vector && wanted.components == symbols_.dimension;
+      if (!fits)
+        return error(given.offset, "'" + node.text + "' (" + symbol.description + ") expects " +
+                                       wanted.what + ", got " + type_name(given.type));
+    }
+    return ValueType::Scalar;
   }
 
   /// previous(f): the value of field f when the current iteration of the group began.

@@ -39,8 +39,16 @@ struct Symbols {
   /// Set while the equations and the <until> of an iterated group are checked: previous(f) is
   /// allowed there (previous_values.hpp).
   bool in_iterated_group = false;
+  /// The case's data functions (rasters), called by name: index = Plan::data_functions index.
+  struct DataFunctionSymbol {
+    std::string name;
+    std::vector<DataFunction::Argument> arguments;
+    std::string description;  ///< "raster 'bed' (data/bed.tif, band 1)"
+  };
+  std::vector<DataFunctionSymbol> data_functions;
 
   int find_field(const std::string& name) const;
+  int find_data_function(const std::string& name) const;
 };
 
 /// Checks `root` (parsed from `source`) in `context`; annotates it. Returns its type, or Invalid

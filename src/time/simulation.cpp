@@ -120,7 +120,13 @@ bool Simulation::set_up(DiagnosticSink& diagnostics) {
   }
   if (diagnostics.has_errors()) return false;
 
-  store_ = build_particle_store(model_, plan_, !restart, options_.threads, diagnostics);
+  try {
+    store_ = build_particle_store(model_, plan_, !restart, options_.threads, diagnostics);
+  } catch (const exec::DataFunctionFailure& failure) {  // a region test sampling a raster
+    diagnostics.error(failure.declared_at, std::string(failure.what()) +
+                                               " (in a particle set's <region> test)");
+    return false;
+  }
   if (!store_) return false;
   walls_ = std::make_unique<GhostBoundary>(model_.boundaries, model_.dimension,
                                            model_.domain_lower.data(), model_.domain_upper.data());
@@ -167,6 +173,10 @@ bool Simulation::set_up(DiagnosticSink& diagnostics) {
     limits_.push_back(bound);
   }
 
+  // The initial state before anything is written: a data function (a raster) without a value
+  // there is an invalid case (exit code 2), and the output folder is not made.
+  if (!restart && !run_initial_groups(diagnostics)) return false;
+
   try {
     output_ = std::make_unique<RunOutput>(model_, plan_, *store_, *executor_,
                                           options_.output_directory, frames_written);
@@ -195,10 +205,19 @@ bool Simulation::set_up(DiagnosticSink& diagnostics) {
   for (const Diagnostic& d : diagnostics.all())
     if (d.severity == Severity::Warning) log(format(d));
 
-  if (!restart) {
-    context_->set_time(0.0, 0.0);
+  if (!restart) note_capped_groups(nullptr);
+  return true;
+}
+
+bool Simulation::run_initial_groups(DiagnosticSink& diagnostics) {
+  context_->set_time(0.0, 0.0);
+  try {
     for (const plan::GroupPlan& group : plan_.initial) context_->run_group(group);
-    note_capped_groups(nullptr);
+  } catch (const exec::DataFunctionFailure& failure) {
+    diagnostics.error(failure.declared_at,
+                      std::string(failure.what()) + " (t = 0, in the initial values or the "
+                                                    "<initialise> groups)");
+    return false;
   }
   return true;
 }
@@ -304,22 +323,29 @@ RunResult Simulation::run(RunObserver* observer) {
 
     context_->set_time(time_, dt_);
     std::string problem;
-    const std::optional<double> requested = requested_step(problem);
     std::optional<NumericalFailure> failure;
+    bool state_changed = false;
     double new_time = time_, dt = 0.0;
-    if (requested) {
-      const double target = schedule_.next_landing(time_);
-      const LandedStep landed = land_step(time_, *requested, target);
-      dt = landed.dt;
-      integrator_->step(*context_, time_, dt);
-      note_capped_groups(observer);
-      new_time = landed.lands ? target : time_ + dt;
-      failure = find_numerical_failure(*store_, state_fields_, model_.domain_lower,
-                                       model_.domain_upper, limits_);
-      if (failure) problem = describe(*failure, step_ + 1, new_time, model_.dimension);
+    try {
+      const std::optional<double> requested = requested_step(problem);
+      if (requested) {
+        const double target = schedule_.next_landing(time_);
+        const LandedStep landed = land_step(time_, *requested, target);
+        dt = landed.dt;
+        state_changed = true;
+        integrator_->step(*context_, time_, dt);
+        note_capped_groups(observer);
+        new_time = landed.lands ? target : time_ + dt;
+        failure = find_numerical_failure(*store_, state_fields_, model_.domain_lower,
+                                         model_.domain_upper, limits_);
+        if (failure) problem = describe(*failure, step_ + 1, new_time, model_.dimension);
+      }
+    } catch (const exec::DataFunctionFailure& data_failure) {
+      problem = "numerical failure in step " + std::to_string(step_ + 1) + " (from t = " +
+                number_text(time_) + "): " + data_failure.what();
     }
     if (!problem.empty()) {
-      if (failure) {
+      if (failure || state_changed) {
         io::restore_checkpoint(last_good, *store_);
         executor_->positions_changed();
       }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "seiche/core/data_function.hpp"
 #include "seiche/core/diagnostics.hpp"
 
 namespace seiche {
@@ -114,6 +115,7 @@ struct Shape {
   std::array<double, 3> lower{0, 0, 0}, upper{0, 0, 0};  ///< Box
   std::array<double, 3> centre{0, 0, 0}, semi_axes{0, 0, 0};  ///< Ellipse (2D) / ellipsoid (3D)
   std::vector<std::array<double, 2>> vertices;  ///< Polygon (2D), counter-clockwise or not
+  std::vector<std::vector<std::array<double, 2>>> holes;  ///< Polygon (2D): islands, each a simple ring inside vertices
   SourceText region;  ///< Region: a point is inside when this expression of x is non-zero
   SourceLocation where;
 };
@@ -196,6 +198,11 @@ struct Model {
   ModelSource model_source;
   std::vector<Parameter> parameters;
   std::vector<NamedExpression> inputs;
+  /// <raster>s (and later other file data) that expressions call by name: `depth_map(x)`.
+  std::vector<DataFunctionDecl> data_functions;
+  /// Every data file the case reads (rasters, shorelines, with their side files such as a
+  /// shapefile's .dbf): the case hash covers their bytes.
+  std::vector<std::string> data_files;
   std::vector<FieldDecl> fields;
   SphSettings sph;
   std::vector<ParticleSet> particle_sets;
@@ -211,6 +218,7 @@ struct Model {
   const Parameter* find_parameter(const std::string& name) const;
   const NamedExpression* find_input(const std::string& name) const;
   const FieldDecl* find_field(const std::string& name) const;
+  const DataFunctionDecl* find_data_function(const std::string& name) const;
 };
 
 }  // namespace seiche

@@ -23,6 +23,7 @@
 #include <memory>
 #include <vector>
 
+#include "seiche/exec/data_failure.hpp"
 #include "seiche/expr/plan.hpp"
 #include "seiche/particles/boundary.hpp"
 #include "seiche/particles/neighbour_search.hpp"
@@ -37,6 +38,10 @@ struct StageContext {
   const std::vector<int>& store_field;  ///< plan field index -> store FieldId
   std::vector<double>& scalars;         ///< scalar slots
   int threads;                          ///< OpenMP threads; <= 0: OpenMP's default
+  /// The plan's data functions (Data1-3 instructions) and where a lane without a value is
+  /// recorded (data_failure.hpp); null when the plan calls none.
+  const std::vector<plan::PlanDataFunction>* data_functions = nullptr;
+  exec::DataFailureLog* data_failures = nullptr;
 };
 
 class Backend {
@@ -62,7 +67,8 @@ class Executor {
            const double* domain_lower, const double* domain_upper, int threads);
   ~Executor();
 
-  /// Runs the stages of `program` in order.
+  /// Runs the stages of `program` in order. Throws exec::DataFunctionFailure after a stage in
+  /// which a data function (a raster) had no value at a particle (data_failure.hpp).
   void run(const plan::Program& program);
   /// Runs one group: its body, then its `until` test, repeated until the test's result is
   /// non-zero or max_iterations bodies ran; returns the number of iterations, and sets
@@ -116,8 +122,12 @@ class Executor {
   GhostBoundary* ghosts_;
   NeighbourSearch search_;
   std::unique_ptr<Backend> backend_;
+  /// Throws DataFunctionFailure for the failure the last stage recorded, if any.
+  void throw_data_failure();
+
   std::vector<int> store_field_;
   std::vector<double> scalars_;
+  exec::DataFailureLog data_failures_;
   /// Invalid: build before use. Stale: positions or radii changed since the lists were made
   /// (refine or build). Current: the lists and ghosts fit the store.
   enum class NeighbourState { Invalid, Stale, Current };

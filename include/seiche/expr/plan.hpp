@@ -10,6 +10,7 @@
 /// writes one; the executor runs each instruction as a tight loop over a block of particles (or of
 /// pairs), so no per-node dispatch happens per particle.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,10 @@ enum class OpCode : std::uint8_t {
   /// dst = minmod(a, b): the argument of smaller magnitude when both have the same sign, else 0
   /// (van Leer 1979 slope limiter; non-finite arguments give NaN). Not a muparser function.
   Minmod,
+  /// dst = the data function Plan::data_functions[slot] of one, two or three scalar operands
+  /// (a[, b[, c]]): a raster sampled at (a, b), say. NaN where the function has no value; the
+  /// executor then stops the run with the function's reason (DataFunctionFailure).
+  Data1, Data2, Data3,
 };
 
 /// Number of register operands (a, b, c) an opcode reads.
@@ -50,7 +55,7 @@ struct Instruction {
   double value = 0.0;     ///< Constant
   int field = -1;         ///< LoadField / LoadFieldJ: index into Plan::fields
   int component = 0;      ///< LoadField / LoadFieldJ
-  int slot = -1;          ///< LoadScalar
+  int slot = -1;          ///< LoadScalar; Data1-3: index into Plan::data_functions
   KernelId kernel = KernelId::WendlandC2;  ///< KernelValue / KernelGradientFactor
 };
 
@@ -125,8 +130,16 @@ struct GroupPlan {
   std::vector<std::pair<int, int>> rates;  ///< (field, its rate field) advanced by the integrator
 };
 
+/// A data function the plan calls (Data1-3), with where the case declared it.
+struct PlanDataFunction {
+  std::string name;
+  std::shared_ptr<const DataFunction> function;
+  SourceLocation where;
+};
+
 struct Plan {
   int dimension = 2;
+  std::vector<PlanDataFunction> data_functions;  ///< the model's, in order
   std::vector<PlanField> fields;    ///< fields[0] is the position x
   std::vector<std::string> scalars; ///< scalar slots; "t" is 0 and "dt" is 1
   /// Per particle set (index = set): a Region shape's test, a pointwise program over candidate

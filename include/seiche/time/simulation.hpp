@@ -104,6 +104,9 @@ class Simulation {
  private:
   Simulation(Model model, plan::Plan plan, const RunOptions& options);
   bool set_up(DiagnosticSink& diagnostics);
+  /// The initial values and <initialise> groups; false (with an error) when a data function
+  /// has no value at a particle.
+  bool run_initial_groups(DiagnosticSink& diagnostics);
   std::optional<double> requested_step(std::string& problem);
   /// The state at t = 0 checked as after a step, and the fields given an <initial> value too
   /// (the limits on any of these fields with them).
