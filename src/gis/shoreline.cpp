@@ -15,12 +15,6 @@
 namespace seiche::gis {
 namespace {
 
-std::string quoted_list(const std::vector<std::string>& names) {
-  std::vector<std::string> quoted;
-  for (const std::string& name : names) quoted.push_back("'" + name + "'");
-  return join_alternatives(quoted);
-}
-
 OGRLayer* choose_layer(GDALDataset& dataset, const std::string& path, const std::string& wanted) {
   std::vector<std::string> names;
   for (int k = 0; k < dataset.GetLayerCount(); ++k) names.emplace_back(dataset.GetLayer(k)->GetName());
@@ -28,13 +22,21 @@ OGRLayer* choose_layer(GDALDataset& dataset, const std::string& path, const std:
   if (wanted.empty()) {
     if (names.size() == 1) return dataset.GetLayer(0);
     throw GisError(path + " holds " + std::to_string(names.size()) + " layers (" +
-                   quoted_list(names) + "); choose one with layer=\"...\"");
+                   join_alternatives(names) + "); choose one with layer=\"...\"");
   }
   if (OGRLayer* layer = dataset.GetLayerByName(wanted.c_str())) return layer;
   std::string message = path + " has no layer '" + wanted + "'";
   if (const std::string close = closest_match(wanted, names); !close.empty())
     message += "; did you mean '" + close + "'?";
-  throw GisError(message + " (its layers: " + quoted_list(names) + ")");
+  throw GisError(message + " (its layers: " + join_alternatives(names) + ")");
+}
+
+/// GeoPackage layers without a CRS carry srs_id 0 ("undefined geographic") or -1 ("undefined
+/// Cartesian"), OGC GeoPackage 1.3, requirement 11; GDAL reads them under these names.
+bool is_undefined_placeholder(const OGRSpatialReference& srs) {
+  const char* name = srs.GetName();
+  return name && (std::string(name) == "Undefined geographic SRS" ||
+                  std::string(name) == "Undefined Cartesian SRS");
 }
 
 }  // namespace
@@ -53,7 +55,7 @@ Shoreline read_shoreline(const std::string& path, const FeatureChoice& choice,
 
   const OGRSpatialReference* srs = layer->GetSpatialRef();
   Crs own;
-  if (srs) {
+  if (srs && !is_undefined_placeholder(*srs)) {
     char* wkt = nullptr;
     srs->exportToWkt(&wkt);
     own = crs_from_wkt(wkt ? wkt : "");

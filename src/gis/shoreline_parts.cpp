@@ -41,7 +41,7 @@ ChosenFeature by_attribute(OGRLayer& layer, const std::string& where, const Feat
   for (OGRFeatureUniquePtr feature(layer.GetNextFeature()); feature;
        feature.reset(layer.GetNextFeature()), ++index) {
     const std::string value = feature->GetFieldAsString(field);
-    if (values.size() < kValuesListed) values.push_back("'" + value + "'");
+    if (values.size() < kValuesListed) values.push_back(value);
     if (value != choice.value) continue;
     matches.push_back(index);
     if (!chosen.feature) chosen.feature = std::move(feature);
