@@ -52,8 +52,10 @@ std::optional<CompiledCase> compile_case(const CommandLine& line) {
   std::string hashed = *text;
   if (!model->model_source.file.empty())
     hashed += read_text_file(model->model_source.file, reason).value_or("");
-  for (const std::string& file : model->data_files)
-    hashed += std::string(1, '\0') + read_text_file(file, reason).value_or("");
+  for (const std::string& file : model->data_files) {
+    hashed.push_back('\0');  // keeps the files apart
+    hashed += read_text_file(file, reason).value_or("");
+  }
   return CompiledCase{std::move(*model), std::move(*plan), case_hash(hashed, overrides)};
 }
 

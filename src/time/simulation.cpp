@@ -289,6 +289,24 @@ std::string Simulation::write_checkpoint() {
 }
 
 RunResult Simulation::run(RunObserver* observer) {
+  try {
+    return run_steps(observer);
+  } catch (const exec::DataFunctionFailure& failure) {
+    // A data function without a value in a field computed for the output only (the steps
+    // succeeded, so the state is good: it is checkpointed, but no frame can be made).
+    RunResult result;
+    result.status = RunStatus::NumericalFailure;
+    result.message = "numerical failure at step " + std::to_string(step_) + ", t = " +
+                     number_text(time_) + ", computing the output: " + failure.what();
+    log("error: " + result.message);
+    result.last_checkpoint = write_checkpoint();
+    result.time = time_;
+    result.step = step_;
+    return result;
+  }
+}
+
+RunResult Simulation::run_steps(RunObserver* observer) {
   RunResult result;
   const bool restarted = !options_.restart_file.empty();
   if (!restarted) {

@@ -104,6 +104,8 @@ class Simulation {
  private:
   Simulation(Model model, plan::Plan plan, const RunOptions& options);
   bool set_up(DiagnosticSink& diagnostics);
+  /// run() without the catch of a data function's failure in the output-only fields.
+  RunResult run_steps(RunObserver* observer);
   /// The initial values and <initialise> groups; false (with an error) when a data function
   /// has no value at a particle.
   bool run_initial_groups(DiagnosticSink& diagnostics);
