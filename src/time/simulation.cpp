@@ -123,7 +123,13 @@ bool Simulation::set_up(DiagnosticSink& diagnostics) {
   }
   if (diagnostics.has_errors()) return false;
 
-  store_ = build_particle_store(model_, plan_, !restart, options_.threads, diagnostics);
+  try {
+    store_ = build_particle_store(model_, plan_, !restart, options_.threads, diagnostics);
+  } catch (const exec::DataFunctionFailure& failure) {  // a region test sampling a raster
+    diagnostics.error(failure.declared_at, std::string(failure.what()) +
+                                               " (in a particle set's <region> test)");
+    return false;
+  }
   if (!store_) return false;
   walls_ = std::make_unique<GhostBoundary>(model_.boundaries, model_.dimension,
                                            model_.domain_lower.data(), model_.domain_upper.data());
@@ -171,6 +177,10 @@ bool Simulation::set_up(DiagnosticSink& diagnostics) {
     limits_.push_back(bound);
   }
 
+  // The initial state before anything is written: a data function (a raster) without a value
+  // there is an invalid case (exit code 2), and the output folder is not made.
+  if (!restart && !run_initial_groups(diagnostics)) return false;
+
   try {
     output_ = std::make_unique<RunOutput>(model_, plan_, *store_, *executor_,
                                           options_.output_directory, frames_written);
@@ -201,10 +211,19 @@ bool Simulation::set_up(DiagnosticSink& diagnostics) {
   for (const Diagnostic& d : diagnostics.all())
     if (d.severity == Severity::Warning) log(format(d));
 
-  if (!restart) {
-    context_->set_time(0.0, 0.0);
+  if (!restart) note_capped_groups(nullptr);
+  return true;
+}
+
+bool Simulation::run_initial_groups(DiagnosticSink& diagnostics) {
+  context_->set_time(0.0, 0.0);
+  try {
     for (const plan::GroupPlan& group : plan_.initial) context_->run_group(group);
-    note_capped_groups(nullptr);
+  } catch (const exec::DataFunctionFailure& failure) {
+    diagnostics.error(failure.declared_at,
+                      std::string(failure.what()) + " (t = 0, in the initial values or the "
+                                                    "<initialise> groups)");
+    return false;
   }
   return true;
 }
@@ -276,6 +295,24 @@ std::string Simulation::write_checkpoint() {
 }
 
 RunResult Simulation::run(RunObserver* observer) {
+  try {
+    return run_steps(observer);
+  } catch (const exec::DataFunctionFailure& failure) {
+    // A data function without a value in a field computed for the output only (the steps
+    // succeeded, so the state is good: it is checkpointed, but no frame can be made).
+    RunResult result;
+    result.status = RunStatus::NumericalFailure;
+    result.message = "numerical failure at step " + std::to_string(step_) + ", t = " +
+                     number_text(time_) + ", computing the output: " + failure.what();
+    log("error: " + result.message);
+    result.last_checkpoint = write_checkpoint();
+    result.time = time_;
+    result.step = step_;
+    return result;
+  }
+}
+
+RunResult Simulation::run_steps(RunObserver* observer) {
   RunResult result;
   const bool restarted = !options_.restart_file.empty();
   if (!restarted) {
@@ -310,22 +347,29 @@ RunResult Simulation::run(RunObserver* observer) {
 
     context_->set_time(time_, dt_);
     std::string problem;
-    const std::optional<double> requested = requested_step(problem);
     std::optional<NumericalFailure> failure;
+    bool state_changed = false;
     double new_time = time_, dt = 0.0;
-    if (requested) {
-      const double target = schedule_.next_landing(time_);
-      const LandedStep landed = land_step(time_, *requested, target);
-      dt = landed.dt;
-      integrator_->step(*context_, time_, dt);
-      note_capped_groups(observer);
-      new_time = landed.lands ? target : time_ + dt;
-      failure = find_numerical_failure(*store_, state_fields_, model_.domain_lower,
-                                       model_.domain_upper, limits_);
-      if (failure) problem = describe(*failure, step_ + 1, new_time, model_.dimension);
+    try {
+      const std::optional<double> requested = requested_step(problem);
+      if (requested) {
+        const double target = schedule_.next_landing(time_);
+        const LandedStep landed = land_step(time_, *requested, target);
+        dt = landed.dt;
+        state_changed = true;
+        integrator_->step(*context_, time_, dt);
+        note_capped_groups(observer);
+        new_time = landed.lands ? target : time_ + dt;
+        failure = find_numerical_failure(*store_, state_fields_, model_.domain_lower,
+                                         model_.domain_upper, limits_);
+        if (failure) problem = describe(*failure, step_ + 1, new_time, model_.dimension);
+      }
+    } catch (const exec::DataFunctionFailure& data_failure) {
+      problem = "numerical failure in step " + std::to_string(step_ + 1) + " (from t = " +
+                number_text(time_) + "): " + data_failure.what();
     }
     if (!problem.empty()) {
-      if (failure) {
+      if (failure || state_changed) {
         io::restore_checkpoint(last_good, *store_);
         executor_->positions_changed();
       }
