@@ -3,6 +3,8 @@
 // count and the fill share that code, so they agree exactly.
 #include "seiche/case/lattice.hpp"
 
+#include "seiche/core/polygon_rings.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -99,16 +101,20 @@ std::vector<Interval> row_intervals(const Shape& shape, int dimension, const Lat
       return {{shape.centre[0] - half_width, shape.centre[0] + half_width}};
     }
     case Shape::Kind::Polygon: {
-      // Even-odd rule: crossings of the row with the edges, sorted, taken in pairs. An edge counts
+      // Even-odd rule over the outer ring and every hole: crossings of the row with the edges,
+      // sorted, taken in pairs (between a hole's two crossings the row is on land). An edge counts
       // when one end is at or below the row and the other above, so a vertex on the row counts once.
       std::vector<double> crossings;
-      const auto& v = shape.vertices;
-      for (std::size_t k = 0; k < v.size(); ++k) {
-        const auto& a = v[k];
-        const auto& b = v[(k + 1) % v.size()];
-        if ((a[1] <= y) == (b[1] <= y)) continue;
-        crossings.push_back(a[0] + (y - a[1]) * (b[0] - a[0]) / (b[1] - a[1]));
-      }
+      const auto add_crossings = [&](const std::vector<std::array<double, 2>>& v) {
+        for (std::size_t k = 0; k < v.size(); ++k) {
+          const auto& a = v[k];
+          const auto& b = v[(k + 1) % v.size()];
+          if ((a[1] <= y) == (b[1] <= y)) continue;
+          crossings.push_back(a[0] + (y - a[1]) * (b[0] - a[0]) / (b[1] - a[1]));
+        }
+      };
+      add_crossings(shape.vertices);
+      for (const auto& hole : shape.holes) add_crossings(hole);
       std::sort(crossings.begin(), crossings.end());
       std::vector<Interval> intervals;
       for (std::size_t k = 0; k + 1 < crossings.size(); k += 2)
@@ -161,15 +167,10 @@ double shape_measure(const ParticleSet& set, int dimension, const Lattice& latti
       if (dimension == 2) return std::numbers::pi * a * b;
       return 4.0 / 3.0 * std::numbers::pi * a * b * c;
     }
-    case Shape::Kind::Polygon: {
-      double twice_area = 0;  // shoelace formula
-      const auto& v = shape.vertices;
-      for (std::size_t k = 0; k < v.size(); ++k) {
-        const auto& p = v[k];
-        const auto& q = v[(k + 1) % v.size()];
-        twice_area += p[0] * q[1] - q[0] * p[1];
-      }
-      return std::abs(twice_area) / 2;
+    case Shape::Kind::Polygon: {  // the outer ring's area less the holes'
+      double area = std::abs(polygon_rings::twice_signed_area(shape.vertices)) / 2;
+      for (const auto& hole : shape.holes) area -= std::abs(polygon_rings::twice_signed_area(hole)) / 2;
+      return area;
     }
   }
   return 0;
@@ -237,15 +238,12 @@ bool inside_shape(const Shape& shape, int dimension, const LatticePoint& point) 
       }
       return sum < 1;
     }
-    case Shape::Kind::Polygon: {  // even-odd rule
-      bool inside = false;
-      const auto& v = shape.vertices;
-      for (std::size_t a = 0, b = v.size() - 1; a < v.size(); b = a++) {
-        if ((v[a][1] > point[1]) != (v[b][1] > point[1]) &&
-            point[0] < (v[b][0] - v[a][0]) * (point[1] - v[a][1]) / (v[b][1] - v[a][1]) + v[a][0])
-          inside = !inside;
-      }
-      return inside;
+    case Shape::Kind::Polygon: {  // even-odd rule: inside the outer ring, outside every hole
+      const polygon_rings::Point at{point[0], point[1]};
+      if (!polygon_rings::inside_ring(shape.vertices, at)) return false;
+      for (const auto& hole : shape.holes)
+        if (polygon_rings::inside_ring(hole, at)) return false;
+      return true;
     }
     case Shape::Kind::Region: return true;
   }

@@ -3,4 +3,4 @@ add_library(seiche_core
 )
 target_include_directories(seiche_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(seiche_core PUBLIC seiche_flags)
-target_sources(seiche_core PRIVATE model.cpp reserved_names.cpp)
+target_sources(seiche_core PRIVATE model.cpp reserved_names.cpp polygon_rings.cpp)

@@ -11,6 +11,12 @@ add_library(seiche_particles
   candidate_scan.cpp
   neighbour_search.cpp
   ellipse_geometry.cpp
+  polygon_index.cpp
+  pair_visibility.cpp
+  wall_registry.cpp
+  wall_box.cpp
+  wall_ellipse.cpp
+  wall_polygon.cpp
   boundary.cpp
   image_fields.cpp
 )

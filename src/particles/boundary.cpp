@@ -1,6 +1,7 @@
 /// \file
 /// \brief Ghost images for walls, mirror axes and periodic axes (the rules are in boundary.hpp),
-/// their refresh, and the confinement of particles that crossed a wall.
+/// their refresh, the confinement of particles that crossed a wall, and the visibility filter of
+/// polygon walls (pair_visibility.hpp).
 #include "seiche/particles/boundary.hpp"
 
 #include <algorithm>
@@ -8,8 +9,10 @@
 #include <limits>
 #include <string>
 
-#include "ellipse_geometry.hpp"
 #include "image_map.hpp"
+#include "pair_visibility.hpp"
+#include "seiche/particles/wall_shapes.hpp"
+#include "wall_shape.hpp"
 
 namespace seiche {
 namespace {
@@ -20,18 +23,14 @@ constexpr double no_offset[3] = {0, 0, 0};
 std::string boundary_problem(const Boundary& boundary, int dimension, const double* lower,
                              const double* upper) {
   if (boundary.kind == Boundary::Kind::Wall) {
-    if (boundary.shape.kind == Shape::Kind::Ellipse) {
-      if (dimension != 2) return "an ellipse wall is available in 2D only";
-      if (!(boundary.shape.semi_axes[0] > 0.0 && boundary.shape.semi_axes[1] > 0.0))
-        return "an ellipse wall needs positive semi-axes";
-      return {};
+    const WallShapeEntry* entry = find_wall_shape(boundary.shape.kind);
+    if (entry == nullptr) {
+      std::string known;
+      for (const WallShapeEntry& shape : wall_shapes())
+        known += (known.empty() ? "<" : ", <") + std::string(shape.element) + ">";
+      return "a wall must follow one of " + known + " (a region wall is not supported)";
     }
-    if (boundary.shape.kind != Shape::Kind::Box)
-      return "a wall must be a box or an ellipse (polygon and region walls are not supported)";
-    for (int a = 0; a < dimension; ++a)
-      if (!(boundary.shape.upper[a] > boundary.shape.lower[a]))
-        return "a box wall needs lower < upper on every axis";
-    return {};
+    return entry->problem(boundary.shape, dimension);
   }
   if (boundary.axis < 0 || boundary.axis >= dimension)
     return "axis " + std::to_string(boundary.axis) + " is not an axis of a " +
@@ -87,22 +86,16 @@ GhostBoundary::GhostBoundary(const std::vector<Boundary>& boundaries, int dimens
                    [](const Plane& a, const Plane& b) { return a.axis < b.axis; });
 }
 
-double GhostBoundary::ellipse_level(const Ellipse& ellipse, const double* point) {
-  const double u = (point[0] - ellipse.centre[0]) / ellipse.semi_axes[0];
-  const double v = (point[1] - ellipse.centre[1]) / ellipse.semi_axes[1];
-  return u * u + v * v;
-}
-
 void GhostBoundary::add_wall(const Boundary& boundary) {
-  const Shape& shape = boundary.shape;
-  if (shape.kind == Shape::Kind::Ellipse) {
-    ellipses_.push_back(
-        {{shape.centre[0], shape.centre[1]}, {shape.semi_axes[0], shape.semi_axes[1]}});
-    return;
-  }
-  for (int a = 0; a < dimension_; ++a) {
-    planes_.push_back({a, shape.lower[a], +1.0});
-    planes_.push_back({a, shape.upper[a], -1.0});
+  walls::WallParts parts;
+  find_wall_shape(boundary.shape.kind)->add(boundary.shape, dimension_, parts);
+  for (const walls::Plane& plane : parts.planes)
+    planes_.push_back({plane.axis, plane.position, plane.inward});
+  for (auto& wall : parts.walls) {
+    const int index = static_cast<int>(walls_.size());
+    for (int ring = 0; ring < wall->ring_count(); ++ring) rings_.push_back({index, ring});
+    if (wall->hiding_edges() != nullptr) hiding_.push_back(index);
+    walls_.push_back(std::move(wall));
   }
 }
 
@@ -157,19 +150,13 @@ double largest_real_radius(const ParticleStore& store, FieldId radius_field,
   return largest;
 }
 
-/// Points inside the ellipse scaled by 1 - r / min(a, b) are at least r from the wall (the
-/// scaled ellipse's support function plus r stays below the ellipse's): the ellipse level below
-/// which no closest point is needed for reach r.
-double far_inside_level(double reach, const double* semi_axes) {
-  const double scale = 1.0 - reach / std::min(semi_axes[0], semi_axes[1]);
-  return scale > 0.0 ? scale * scale : 0.0;
-}
-
 }  // namespace
 
 void GhostBoundary::rebuild(ParticleStore& store, FieldId radius_field, double uniform_radius,
                             double margin) {
-  walk(store, largest_real_radius(store, radius_field, uniform_radius), std::max(margin, 0.0),
+  const double largest = largest_real_radius(store, radius_field, uniform_radius);
+  for (auto& wall : walls_) wall->fit(largest + std::max(margin, 0.0));
+  walk(store, largest, std::max(margin, 0.0),
        true);  // cannot fail: every image of reach Rmax is one of reach Rmax + margin
   built_real_ = store.real_count();
   place_ghosts(store);
@@ -177,9 +164,54 @@ void GhostBoundary::rebuild(ParticleStore& store, FieldId radius_field, double u
 
 bool GhostBoundary::follow(ParticleStore& store, FieldId radius_field, double uniform_radius) {
   if (store.real_count() != built_real_) return false;
-  if (!walk(store, largest_real_radius(store, radius_field, uniform_radius), 0.0, false))
-    return false;
+  const double largest = largest_real_radius(store, radius_field, uniform_radius);
+  for (auto& wall : walls_) wall->fit(largest);
+  if (!walk(store, largest, 0.0, false)) return false;
   place_ghosts(store);
+  return true;
+}
+
+template <typename Decide, typename Listed, typename Move>
+bool GhostBoundary::walk_ring(const ParticleStore& store, std::size_t r, int operation,
+                              double largest_radius, double reach, bool create, Decide& decide,
+                              Listed& listed, Move& move_listed) {
+  const walls::ClosestPointWall& wall = *walls_[rings_[r].wall];
+  const int ring = rings_[r].ring;
+  const double* x[2] = {store.component(store.position(), 0), store.component(store.position(), 1)};
+  for (std::size_t k = 0; k < store.real_count(); ++k) {
+    const double point[2] = {x[0][k], x[1][k]};
+    const bool is_listed = listed(k, operation);
+    // Nothing to decide far from the ring (for a new candidate, or a ghost), unless a candidate
+    // of this point must be moved.
+    if (wall.surely_beyond(ring, point, create ? reach : largest_radius) && !is_listed) continue;
+    const walls::WallPoint closest = wall.closest(ring, point, reach);
+    const bool on_inner_side = closest.signed_distance <= 0.0;
+    const bool ghost = !wall.surely_beyond(ring, point, largest_radius) && on_inner_side &&
+                       -closest.signed_distance < largest_radius;
+    const bool candidate = on_inner_side && -closest.signed_distance < reach;
+    // The mirror through p: x -> x - 2 ((x - p).n) n, i.e. linear = I - 2 n n^T,
+    // offset = 2 (p.n) n (= 2p - x, as x - p is along n).
+    const auto reflection = [&] {
+      const double* n = closest.normal;
+      const double p_dot_n = closest.point[0] * n[0] + closest.point[1] * n[1];
+      double reflect[3][3];
+      std::copy(&identity[0][0], &identity[0][0] + 9, &reflect[0][0]);
+      double offset[3] = {0, 0, 0};
+      for (int row = 0; row < 2; ++row) {
+        for (int c = 0; c < 2; ++c) reflect[row][c] -= 2.0 * n[row] * n[c];
+        offset[row] = 2.0 * p_dot_n * n[row];
+      }
+      Image before{static_cast<std::uint32_t>(k), {}, {0, 0, 0}};
+      std::copy(&identity[0][0], &identity[0][0] + 9, &before.linear[0][0]);
+      Image image = reflected_image(compose(before, reflect, offset), before);
+      image.wall = rings_[r].wall;
+      std::copy(closest.edges, closest.edges + 2, image.wall_edges);
+      std::copy(closest.point, closest.point + 2, image.wall_point);
+      return image;
+    };
+    if (is_listed) move_listed(reflection());  // the mirror where the source is now
+    if (!decide(k, operation, ghost, candidate, reflection)) return false;
+  }
   return true;
 }
 
@@ -284,44 +316,14 @@ bool GhostBoundary::walk(const ParticleStore& store, double largest_radius, doub
     first = last;
   }
   operation += static_cast<int>(planes_.size());
-  for (const Ellipse& ellipse : ellipses_) {
-    const double far_for_ghost = far_inside_level(largest_radius, ellipse.semi_axes);
-    const double far_for_candidate = far_inside_level(reach, ellipse.semi_axes);
-    for (std::size_t k = 0; k < real; ++k) {
-      const double point[2] = {x[0][k], x[1][k]};
-      const double level = ellipse_level(ellipse, point);
-      const bool listed = !create && cursor < candidates_.size() &&
-                          candidates_[cursor].parent == k &&
-                          candidates_[cursor].operation == operation;
-      // Nothing to decide far inside (for a new candidate, or a ghost), unless a candidate of
-      // this point must be moved.
-      if (level < (create ? far_for_candidate : far_for_ghost) && !listed) continue;
-      const auto closest =
-          ellipse_geometry::closest_point(ellipse.centre, ellipse.semi_axes, point);
-      const bool on_inner_side = closest.signed_distance <= 0.0;
-      const bool ghost = level >= far_for_ghost && on_inner_side &&
-                         -closest.signed_distance < largest_radius;
-      const bool candidate = on_inner_side && -closest.signed_distance < reach;
-      // Reflection across the tangent line through p: x -> x - 2 ((x - p).n) n,
-      // i.e. linear = I - 2 n n^T, offset = 2 (p.n) n.
-      const auto reflection = [&] {
-        const double* n = closest.normal;
-        const double p_dot_n = closest.point[0] * n[0] + closest.point[1] * n[1];
-        double reflect[3][3];
-        std::copy(&identity[0][0], &identity[0][0] + 9, &reflect[0][0]);
-        double offset[3] = {0, 0, 0};
-        for (int r = 0; r < 2; ++r) {
-          for (int c = 0; c < 2; ++c) reflect[r][c] -= 2.0 * n[r] * n[c];
-          offset[r] = 2.0 * p_dot_n * n[r];
-        }
-        const Image before = point_image(k);
-        return reflected_image(compose(before, reflect, offset), before);
-      };
-      if (listed) candidates_[cursor].image = reflection();  // the mirror where the source is now
-      if (!decide(k, operation, ghost, candidate, reflection)) return false;
-    }
-    ++operation;
-  }
+  const auto listed = [&](std::size_t p, int op) {
+    return !create && cursor < candidates_.size() && candidates_[cursor].parent == p &&
+           candidates_[cursor].operation == op;
+  };
+  const auto move_listed = [&](const Image& image) { candidates_[cursor].image = image; };
+  for (std::size_t r = 0; r < rings_.size(); ++r, ++operation)
+    if (!walk_ring(store, r, operation, largest_radius, reach, create, decide, listed, move_listed))
+      return false;
   return cursor == candidates_.size();
 }
 
@@ -414,7 +416,8 @@ void GhostBoundary::refresh_tensor(ParticleStore& store, FieldId field) const {
   }
 }
 
-std::size_t GhostBoundary::confine(ParticleStore& store, FieldId velocity_field) const {
+std::size_t GhostBoundary::confine(ParticleStore& store, FieldId velocity_field,
+                                   std::size_t* reflected) const {
   const std::size_t real = store.real_count();
   double* x[3] = {nullptr, nullptr, nullptr};
   double* v[3] = {nullptr, nullptr, nullptr};
@@ -422,9 +425,9 @@ std::size_t GhostBoundary::confine(ParticleStore& store, FieldId velocity_field)
     x[a] = store.component(store.position(), a);
     if (velocity_field >= 0) v[a] = store.component(velocity_field, a);
   }
-  std::size_t moved = 0;
+  std::size_t moved = 0, pushed_back = 0;
   for (std::size_t k = 0; k < real; ++k) {
-    bool changed = false;
+    bool changed = false, pushed = false;
     for (int axis : periodic_axes_) {
       const double period = upper_[axis] - lower_[axis];
       if (x[axis][k] < lower_[axis]) {
@@ -439,25 +442,23 @@ std::size_t GhostBoundary::confine(ParticleStore& store, FieldId velocity_field)
       if ((x[plane.axis][k] - plane.position) * plane.inward < 0.0) {
         x[plane.axis][k] = 2.0 * plane.position - x[plane.axis][k];
         if (v[plane.axis]) v[plane.axis][k] = -v[plane.axis][k];
-        changed = true;
+        changed = pushed = true;
       }
     }
-    for (const Ellipse& ellipse : ellipses_) {
-      const double point[2] = {x[0][k], x[1][k]};
-      if (ellipse_level(ellipse, point) <= 1.0) continue;  // inside
-      const auto closest =
-          ellipse_geometry::closest_point(ellipse.centre, ellipse.semi_axes, point);
-      if (!(closest.signed_distance > 0.0)) continue;
-      const double* n = closest.normal;
-      for (int a = 0; a < 2; ++a) x[a][k] -= 2.0 * closest.signed_distance * n[a];
-      if (v[0]) {
-        const double normal_speed = v[0][k] * n[0] + v[1][k] * n[1];
-        for (int a = 0; a < 2; ++a) v[a][k] -= 2.0 * normal_speed * n[a];
+    for (const auto& wall : walls_) {
+      double point[2] = {x[0][k], x[1][k]};
+      double velocity[2] = {v[0] ? v[0][k] : 0.0, v[1] ? v[1][k] : 0.0};
+      if (!wall->confine(point, v[0] ? velocity : nullptr)) continue;
+      for (int a = 0; a < 2; ++a) {
+        x[a][k] = point[a];
+        if (v[a]) v[a][k] = velocity[a];
       }
-      changed = true;
+      changed = pushed = true;
     }
+    pushed_back += pushed ? 1 : 0;
     moved += changed ? 1 : 0;
   }
+  if (reflected) *reflected = pushed_back;
   return moved;
 }
 
@@ -468,12 +469,25 @@ double GhostBoundary::wall_distance(const double* point) const {
     distance = std::max(distance, (plane.position - point[plane.axis]) * plane.inward);
     any = true;
   }
-  for (const Ellipse& ellipse : ellipses_) {
-    const auto closest = ellipse_geometry::closest_point(ellipse.centre, ellipse.semi_axes, point);
-    distance = std::max(distance, closest.signed_distance);
+  for (const auto& wall : walls_) {
+    distance = std::max(distance, wall->signed_distance(point));
     any = true;
   }
   return any ? distance : -std::numeric_limits<double>::infinity();
+}
+
+void GhostBoundary::filter(const ParticleStore& store, const double* radius, NeighbourList& list,
+                           int threads) const {
+  std::vector<walls::HidingWall> hiding;
+  for (int w : hiding_) hiding.push_back({w, walls_[w]->hiding_edges()});
+  std::vector<walls::GhostWallPoint> made(std::min(images_.size(), store.ghost_count()));
+  for (std::size_t g = 0; g < made.size(); ++g) {
+    const Image& image = images_[g];
+    made[g].wall = image.wall;
+    std::copy(image.wall_edges, image.wall_edges + 2, made[g].edges);
+    std::copy(image.wall_point, image.wall_point + 2, made[g].point);
+  }
+  walls::drop_hidden_pairs(hiding, made, store, radius, list, threads);
 }
 
 }  // namespace seiche

@@ -167,6 +167,7 @@ void NeighbourSearch::build(const ParticleStore& store, FieldId radius_field,
   const double* coordinates[3] = {nullptr, nullptr, nullptr};
   for (int a = 0; a < dimension_; ++a) coordinates[a] = store.component(store.position(), a);
   build_rows(coordinates, radius, total, store.real_count(), 0.0, list_);
+  if (pair_filter_ != nullptr) pair_filter_->filter(store, radius, list_, thread_count(threads_));
   has_candidates_ = false;
 }
 
@@ -391,6 +392,7 @@ void NeighbourSearch::filter_candidates(const ParticleStore& store, const double
     }
     assemble_rows(list_, buffer, filled, real, begin, me);
   }
+  if (pair_filter_ != nullptr) pair_filter_->filter(store, radius, list_, threads);
 }
 
 }  // namespace seiche

@@ -114,6 +114,7 @@ struct Shape {
   std::array<double, 3> lower{0, 0, 0}, upper{0, 0, 0};  ///< Box
   std::array<double, 3> centre{0, 0, 0}, semi_axes{0, 0, 0};  ///< Ellipse (2D) / ellipsoid (3D)
   std::vector<std::array<double, 2>> vertices;  ///< Polygon (2D), counter-clockwise or not
+  std::vector<std::vector<std::array<double, 2>>> holes;  ///< Polygon (2D): islands, each a simple ring inside vertices
   SourceText region;  ///< Region: a point is inside when this expression of x is non-zero
   SourceLocation where;
 };
@@ -135,7 +136,7 @@ struct ParticleSet {
 struct Boundary {
   enum class Kind { Wall, Periodic, Mirror };
   Kind kind = Kind::Wall;
-  Shape shape;  ///< Wall: the basin outline (box or ellipse); particles are kept inside it
+  Shape shape;  ///< Wall: the basin outline (a shape of the wall registry); particles are kept inside it
   int axis = -1;  ///< Periodic / Mirror: which box axis of the domain
   SourceLocation where;
 };

@@ -21,8 +21,11 @@
 ///  2. each axis-aligned mirror plane (the faces of a Box wall, the two domain faces of a Mirror
 ///     axis), axis by axis: a point on the inner side within Rmax of the plane x_a = c gets the
 ///     image with x_a -> 2c - x_a (so near a box corner the double image appears too);
-///  3. each Ellipse wall (2D): a real particle inside within Rmax of the ellipse gets the image
-///     x - 2 d n, n the outward normal at the closest point of the ellipse, d = (x - p).n < 0.
+///  3. each closest-point wall (2D: an ellipse; a polygon, each of its rings: the outer ring,
+///     then the holes in order): a real particle in the water within Rmax of a ring gets the
+///     mirror image x' = 2p - x through p, the ring's closest point to x, with the linear map
+///     L = I - 2 n n^T, n = (x - p)/|x - p| (the ring's unit normal at p where x is on it). So a
+///     particle may get one image per ring within reach (docs/particles.md, "Polygon walls").
 /// Rmax, not the particle's own radius, decides: a neighbour with a larger radius may reach the
 /// image, and the neighbour list must hold every pair within max(R_i, R_j) (neighbour_search.hpp).
 ///
@@ -35,6 +38,7 @@
 /// bitwise the same either way. It fails when a fresh rebuild would make an image that is not a
 /// candidate (a point came within Rmax of a face since the build), and the caller rebuilds.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "seiche/core/diagnostics.hpp"
@@ -43,19 +47,34 @@
 #include "seiche/particles/particle_store.hpp"
 
 namespace seiche {
+namespace walls {
+class ClosestPointWall;
+}
 
-/// Reports, at each boundary's position, what GhostBoundary cannot do (a Polygon or Region wall,
-/// an Ellipse outside 2D, an axis outside the dimension, a periodic axis of zero length).
+/// Reports, at each boundary's position, what GhostBoundary cannot do: a wall shape outside the
+/// wall registry (wall_shapes.hpp) or one its entry refuses (an ellipse outside 2D, an invalid
+/// polygon, ...), an axis outside the dimension, a periodic axis of zero length. The case reader
+/// calls it at validation.
 void check_boundaries(const std::vector<Boundary>& boundaries, int dimension,
                       const double* domain_lower, const double* domain_upper, DiagnosticSink& sink);
 
-class GhostBoundary {
+/// Visibility (docs/particles.md): with a polygon wall, GhostBoundary is also the PairFilter that
+/// drops the pairs whose segment crosses land; pass pair_filter() to NeighbourSearch.
+class GhostBoundary : public PairFilter {
  public:
   /// Boundaries that check_boundaries rejects are ignored.
   GhostBoundary(const std::vector<Boundary>& boundaries, int dimension, const double* domain_lower,
                 const double* domain_upper);
 
-  bool empty() const { return planes_.empty() && ellipses_.empty() && periodic_axes_.empty(); }
+  bool empty() const { return planes_.empty() && walls_.empty() && periodic_axes_.empty(); }
+
+  /// This, when a wall hides pairs (a polygon), for NeighbourSearch::set_pair_filter; else nullptr
+  /// (boxes, ellipses, mirror and periodic axes hide nothing).
+  const PairFilter* pair_filter() const { return hiding_.empty() ? nullptr : this; }
+  /// Drops the pairs the visibility rule hides (docs/particles.md, "Visibility"); needs the
+  /// ghosts of the list's store to be this object's current ghosts.
+  void filter(const ParticleStore& store, const double* radius, NeighbourList& list,
+              int threads) const override;
 
   /// Makes the images (see the file comment), sizes the store's ghost range, and fills every
   /// field of every ghost (positions, copied scalars, mapped vectors); a ghost's id is its
@@ -77,8 +96,10 @@ class GhostBoundary {
   /// the position field, if listed, is recomputed from the source's position).
   void refresh(ParticleStore& store, const std::vector<FieldId>& fields) const;
   /// Reflects particles that left a wall's interior back inside it (and their normal velocity,
-  /// if `velocity_field` >= 0); wraps positions across periodic axes. Returns how many moved.
-  std::size_t confine(ParticleStore& store, FieldId velocity_field) const;
+  /// if `velocity_field` >= 0); wraps positions across periodic axes. Returns how many moved;
+  /// `reflected`, when given, receives how many of them a wall pushed back (wraps not counted).
+  std::size_t confine(ParticleStore& store, FieldId velocity_field,
+                      std::size_t* reflected = nullptr) const;
   /// Signed distance of a point to the walls (negative inside the basin; -inf with no wall):
   /// the largest signed distance over the walls and mirror planes.
   double wall_distance(const double* point) const;
@@ -108,12 +129,17 @@ class GhostBoundary {
   /// position = linear * x_source + offset; vectors map by `linear` alone. `reflected`: a wall
   /// or mirror reflection is part of the map; `shift`: the periodic translation T applied before
   /// the first reflection (the image rules make every periodic copy before any reflection).
+  /// `wall` >= 0: the image of a ring of closest-point wall `wall`, made at `wall_point`, which
+  /// lies on that wall's edges `wall_edges` (-1 unused; only a polygon has edges).
   struct Image {
     std::uint32_t source;
     double linear[3][3];
     double offset[3];
     bool reflected = false;
     double shift[3] = {0, 0, 0};
+    int wall = -1;
+    int wall_edges[2] = {-1, -1};
+    double wall_point[2] = {0, 0};
   };
   /// The plane x_axis = position; `inward` is +1 when the interior is x_axis > position.
   struct Plane {
@@ -121,28 +147,33 @@ class GhostBoundary {
     double position;
     double inward;
   };
-  struct Ellipse {
-    double centre[2];
-    double semi_axes[2];
+  /// Ring `ring` of closest-point wall `wall`: one image operation.
+  struct Ring {
+    int wall;
+    int ring;
   };
   /// A candidate image: made from point `parent` (a real particle if < real_count(), else
   /// candidate parent - real_count()) by `operation` (periodic axis k: 2k up, 2k + 1 down; then
-  /// the planes, then the ellipses, numbered on).
+  /// the planes, then the rings, numbered on).
   struct Candidate {
     Image image;
     std::uint32_t parent;
     int operation;
   };
-  /// (x/a)^2 + (y/b)^2 in the ellipse's frame: < 1 inside, 1 on the wall.
-  static double ellipse_level(const Ellipse& ellipse, const double* point);
   void add_wall(const Boundary& boundary);
   /// The image x -> linear (from(x)) + offset.
   static Image compose(const Image& from, const double linear[3][3], const double offset[3]);
   /// One pass of the image rules over the real particles and the candidates, in the rules'
   /// order. `create`: makes the candidates (reach largest_radius + margin). Always: marks as
   /// ghosts those a rebuild with margin 0 would make (reach largest_radius), and (not creating)
-  /// re-derives the ellipse images. Returns false when such a ghost is not a candidate.
+  /// re-derives the ring images. Returns false when such a ghost is not a candidate.
   bool walk(const ParticleStore& store, double largest_radius, double margin, bool create);
+  /// walk's rule 3 for ring r (operation `operation`): `decide` is walk's decision, `listed`
+  /// whether the next candidate is this point's image by this operation, `move_listed` replaces
+  /// that candidate's image.
+  template <typename Decide, typename Listed, typename Move>
+  bool walk_ring(const ParticleStore& store, std::size_t r, int operation, double largest_radius,
+                 double reach, bool create, Decide& decide, Listed& listed, Move& move_listed);
   /// Ghosts from the marked candidates: images_, the store's ghost range, ids, every field;
   /// and the candidates' current positions.
   void place_ghosts(ParticleStore& store);
@@ -159,7 +190,9 @@ class GhostBoundary {
   double lower_[3] = {0, 0, 0}, upper_[3] = {0, 0, 0};
   std::vector<int> periodic_axes_;
   std::vector<Plane> planes_;  ///< in axis order
-  std::vector<Ellipse> ellipses_;
+  std::vector<std::shared_ptr<walls::ClosestPointWall>> walls_;  ///< ellipses, polygons
+  std::vector<Ring> rings_;    ///< every ring of walls_, in wall order
+  std::vector<int> hiding_;    ///< the walls_ whose edges hide pairs
   std::vector<Image> images_;  ///< the ghosts: ghost k is store index real_count() + k
   std::vector<Candidate> candidates_;
   std::vector<char> is_ghost_;                ///< per candidate

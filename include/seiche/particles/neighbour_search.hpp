@@ -10,7 +10,7 @@
 ///   const NeighbourList& list = search.list();
 ///
 /// The list of particle i holds every particle j (real or ghost, i itself included) with
-/// |x_i - x_j| < max(R_i, R_j), so any pair radius an expression uses (R_i, R_j, their mean or
+/// |x_i - x_j| < max(R_i, R_j) (less the pairs a PairFilter drops: set_pair_filter), so any pair radius an expression uses (R_i, R_j, their mean or
 /// max) finds all its neighbours. The test is exactly `dx*dx + dy*dy + dz*dz < Rmax*Rmax` on the
 /// doubles of the store, with dx = x_i - x_j and Rmax = max(R_i, R_j) (see `within_support`).
 /// Cells are max_k R_k wide (ghosts included). The list is CSR (compressed rows): neighbours of i
@@ -62,6 +62,15 @@ struct NeighbourList {
   std::size_t particle_count() const { return offsets.empty() ? 0 : offsets.size() - 1; }
 };
 
+/// Drops pairs from a finished list: GhostBoundary's visibility across polygon walls
+/// (boundary.hpp). `radius` holds every particle's support radius (real and ghost).
+class PairFilter {
+ public:
+  virtual ~PairFilter() = default;
+  virtual void filter(const ParticleStore& store, const double* radius, NeighbourList& list,
+                      int threads) const = 0;
+};
+
 /// The pair rule of the list, written once: squared distance below the larger radius squared.
 inline bool within_support(double squared_distance, double radius_i, double radius_j) {
   const double radius = radius_i > radius_j ? radius_i : radius_j;
@@ -77,6 +86,10 @@ class NeighbourSearch {
   /// its neighbours. `periodic_axes` is accepted for compatibility and not used: periodic
   /// neighbours come from GhostBoundary's periodic copies.
   void set_domain(const double* lower, const double* upper, const bool* periodic_axes = nullptr);
+
+  /// A filter applied to every list that build(), build_candidates() and refine() derive (not
+  /// to the candidate lists), or nullptr (the default: none). Not owned.
+  void set_pair_filter(const PairFilter* filter) { pair_filter_ = filter; }
 
   /// Threads for build() and sort(); 0 (the default) uses OpenMP's current default.
   void set_threads(int threads) { threads_ = threads; }
@@ -142,6 +155,7 @@ class NeighbourSearch {
 
   int dimension_;
   int threads_ = 0;
+  const PairFilter* pair_filter_ = nullptr;
   bool has_domain_ = false;
   double lower_[3] = {0, 0, 0}, upper_[3] = {0, 0, 0};
   NeighbourList list_;
