@@ -136,7 +136,10 @@ void NativeLakeStep::step(int threads) {
 void NativeLakeStep::ensure_lists(int threads) {
   if (lists_valid_) return;
   ParticleStore& store = harness_.store();
-  if (GhostBoundary* walls = harness_.walls()) walls->rebuild(store, radius_);
+  if (GhostBoundary* walls = harness_.walls()) {
+    walls->rebuild(store, radius_);
+    search_.set_pair_filter(walls->pair_filter());
+  }
   search_.set_threads(threads);
   search_.build(store, radius_);
   lists_valid_ = true;

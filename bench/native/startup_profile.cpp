@@ -30,7 +30,7 @@ int profile_startup(const std::string& case_path, const CaseOverrides& overrides
   };
   time::RunOutput output(harness->model(), harness->plan(), harness->store(), harness->executor(),
                          output_directory, 0);
-  output.write_frame(0.0, 0, 0.0, 0);
+  output.write_frame(0.0, 0, 0.0, 0, 0);
   mark("initial frame (.vtp, .pvd, csv)");
   harness->warm_up(0);  // the run's first reorder and time step
   mark("sort by cell + time step");

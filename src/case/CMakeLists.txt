@@ -14,13 +14,14 @@ add_library(seiche_case
   read_output.cpp
   read_parameters.cpp
   read_particles.cpp
+  read_polygon.cpp
   schema.cpp
   schema_reference.cpp
   structure_check.cpp
   xml_source_map.cpp
 )
 target_include_directories(seiche_case PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(seiche_case PUBLIC seiche_core PRIVATE tinyxml2::tinyxml2 muparser::muparser)
+target_link_libraries(seiche_case PUBLIC seiche_core PRIVATE seiche_particles tinyxml2::tinyxml2 muparser::muparser)
 # Model files are found in the source tree's models/ and in the installed share/seiche/models.
 include(GNUInstallDirs)
 target_compile_definitions(seiche_case PRIVATE

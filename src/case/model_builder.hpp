@@ -18,6 +18,10 @@ void read_declarations(const Element* root, CaseContext& context, Model& model);
 /// <wall>.
 void read_particle_sets(const Element* root, CaseContext& context, Model& model);
 std::optional<Shape> read_shape(const Element* owner, CaseContext& context, const Model& model);
+/// A <polygon> and its <hole>s into `shape` (read_polygon.cpp): each ring with at least 3
+/// vertices and an area, simple, every hole inside the outer ring, no two holes overlapping
+/// (core/polygon_rings.hpp); false after reporting what is wrong at the ring's element.
+bool read_polygon(const Element* element, CaseContext& context, Shape& shape);
 /// <boundaries> (read_particles.cpp, next to the shapes it uses).
 void read_boundaries(const Element* root, CaseContext& context, Model& model);
 /// <initialise> and <equations> groups (read_groups.cpp).

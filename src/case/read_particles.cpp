@@ -3,6 +3,7 @@
 #include <map>
 
 #include "model_builder.hpp"
+#include "seiche/particles/boundary.hpp"
 
 namespace seiche::case_reader {
 namespace {
@@ -68,30 +69,7 @@ std::optional<Shape> read_shape(const Element* owner, CaseContext& context, cons
     shape.centre = *centre;
     shape.semi_axes = *semi_axes;
   } else if (kind == "polygon") {
-    shape.kind = Shape::Kind::Polygon;
-    if (dimension != 2) {
-      context.error(element, "<polygon> needs a 2D case (this one is " + std::to_string(dimension) + "D)");
-      return std::nullopt;
-    }
-    const auto vertices = context.points(element, "vertices");
-    if (!vertices) return std::nullopt;
-    if (vertices->size() < 3) {
-      context.error_at_attribute(element, "vertices",
-                                 "<polygon> needs at least 3 vertices, it has " +
-                                     std::to_string(vertices->size()));
-      return std::nullopt;
-    }
-    double twice_area = 0;
-    for (std::size_t k = 0; k < vertices->size(); ++k) {
-      const Vector3& a = (*vertices)[k];
-      const Vector3& b = (*vertices)[(k + 1) % vertices->size()];
-      twice_area += a[0] * b[1] - b[0] * a[1];  // shoelace formula
-      shape.vertices.push_back({a[0], a[1]});
-    }
-    if (twice_area == 0) {
-      context.error_at_attribute(element, "vertices", "<polygon> encloses no area");
-      return std::nullopt;
-    }
+    if (!read_polygon(element, context, shape)) return std::nullopt;
   } else {
     shape.kind = Shape::Kind::Region;
     shape.region = context.expression(element);
@@ -171,12 +149,6 @@ void read_boundaries(const Element* root, CaseContext& context, Model& model) {
       boundary.kind = Boundary::Kind::Wall;
       const std::optional<Shape> shape = read_shape(element, context, model);
       if (!shape) continue;
-      if (shape->kind == Shape::Kind::Ellipse && context.dimension != 2) {
-        context.error(element, "an <ellipse> wall needs a 2D case (this one is " +
-                                   std::to_string(context.dimension) +
-                                   "D); in 1D and 3D a wall is a <box>");
-        continue;
-      }
       boundary.shape = *shape;
     } else if (kind == "periodic" || kind == "mirror") {
       boundary.kind = kind == "periodic" ? Boundary::Kind::Periodic : Boundary::Kind::Mirror;
@@ -201,6 +173,9 @@ void read_boundaries(const Element* root, CaseContext& context, Model& model) {
     }
     model.boundaries.push_back(std::move(boundary));
   }
+  // What the ghost code cannot do with a wall (the wall registry's checks, particles/boundary.hpp).
+  check_boundaries(model.boundaries, context.dimension, model.domain_lower.data(),
+                   model.domain_upper.data(), context.diagnostics());
 }
 
 }  // namespace seiche::case_reader

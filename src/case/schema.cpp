@@ -2,6 +2,10 @@
 // reader's validation, its defaults and the reference in docs/case-format.md all follow from it.
 #include "seiche/case/schema.hpp"
 
+#include <string>
+
+#include "seiche/particles/wall_shapes.hpp"
+
 namespace seiche::case_schema {
 namespace {
 
@@ -31,6 +35,29 @@ AttributeSchema choice(std::string_view name, std::vector<std::string_view> allo
 const std::vector<std::string_view> kernel_names = {"wendland_c2", "wendland_c4", "cubic_spline",
                                                     "quintic_spline"};
 const std::vector<std::string_view> axis_names = {"x", "y", "z"};
+
+/// The parents of a shape element: <particles>, and <wall> when the wall registry
+/// (particles/wall_shapes.hpp) has the shape.
+std::vector<std::string_view> shape_parents(std::string_view shape) {
+  std::vector<std::string_view> parents = {"particles"};
+  for (const WallShapeEntry& entry : wall_shapes())
+    if (entry.element == shape) parents.push_back("wall");
+  return parents;
+}
+
+/// The description of <wall>, naming the registry's shapes.
+std::string_view wall_description() {
+  static const std::string text = [] {
+    std::string shapes;
+    const auto& entries = wall_shapes();
+    for (std::size_t k = 0; k < entries.size(); ++k)
+      shapes += (k == 0 ? "" : k + 1 == entries.size() ? " or " : ", ") + std::string(entries[k].summary);
+    return "A solid wall following " + shapes +
+           ": particles are kept inside it and mirrored across it (docs/particles.md, \"Ghost "
+           "particles\").";
+  }();
+  return text;
+}
 
 std::vector<ElementSchema> make_elements() {
   return {
@@ -104,16 +131,21 @@ std::vector<ElementSchema> make_elements() {
                  Bound::BelowHalf),
         optional("seed", T::Integer, "1", "Seed of the jitter's random numbers.", Bound::NonNegative)}},
 
-      {"box", {"particles", "wall"}, Occurs::Optional, "shape", Content::Empty,
+      {"box", shape_parents("box"), Occurs::Optional, "shape", Content::Empty,
        "An axis-aligned box (an interval in 1D).",
        {required("lower", T::Vector, "Lower corner."),
         required("upper", T::Vector, "Upper corner (greater than lower on every axis).")}},
-      {"ellipse", {"particles", "wall"}, Occurs::Optional, "shape", Content::Empty,
+      {"ellipse", shape_parents("ellipse"), Occurs::Optional, "shape", Content::Empty,
        "An axis-aligned ellipse (an interval in 1D, an ellipsoid in 3D).",
        {required("centre", T::Vector, "Its centre."),
         required("semi_axes", T::Vector, "Its semi-axes along x, y, z.", Bound::Positive)}},
-      {"polygon", {"particles"}, Occurs::Optional, "shape", Content::Empty,
-       "A simple polygon (2D only), vertices in either orientation.",
+      {"polygon", shape_parents("polygon"), Occurs::Optional, "shape", Content::Empty,
+       "A simple polygon (2D only), vertices in either orientation, with any number of <hole>s "
+       "(islands): the water is inside the outer ring and outside every hole.",
+       {required("vertices", T::Points, "At least three vertices: \"x,y; x,y; x,y\".")}},
+      {"hole", {"polygon"}, Occurs::Many, "", Content::Empty,
+       "An island of its <polygon>: a simple ring strictly inside the outer ring, touching "
+       "neither it nor another hole.",
        {required("vertices", T::Points, "At least three vertices: \"x,y; x,y; x,y\".")}},
       {"region", {"particles"}, Occurs::Optional, "shape", Content::Expression,
        "The domain box's lattice points where the expression (of `x` and parameters) is non-zero.",
@@ -125,10 +157,7 @@ std::vector<ElementSchema> make_elements() {
 
       {"boundaries", {"case"}, Occurs::Optional, "", Content::Empty,
        "Solid walls and periodic or mirror axes of the domain.", {}},
-      {"wall", {"boundaries"}, Occurs::Many, "", Content::Empty,
-       "A solid wall following a box or (2D only) an ellipse: particles are kept inside it and "
-       "mirrored across it.",
-       {}},
+      {"wall", {"boundaries"}, Occurs::Many, "", Content::Empty, wall_description(), {}},
       {"periodic", {"boundaries"}, Occurs::Many, "", Content::Empty,
        "The domain is periodic along an axis.",
        {choice("axis", axis_names, "", "The axis (below the dimension).")}},

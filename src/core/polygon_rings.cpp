@@ -58,21 +58,22 @@ std::string edge_text(const Ring& ring, std::size_t edge) {
   return std::to_string(edge + 1) + "-" + std::to_string((edge + 1) % ring.size() + 1);
 }
 
-std::string hole_text(std::size_t hole) { return "hole " + std::to_string(hole + 1); }
+std::string hole_text(std::size_t hole) { return "hole " + std::to_string(hole + 1) + " of the polygon"; }
 
-/// The problem of one ring on its own ("" when it is a simple ring with an area).
-std::string ring_problem(const Ring& ring) {
+/// The problem of one ring on its own, `name` the ring in words ("" when it is a simple ring
+/// with an area).
+std::string ring_problem(const Ring& ring, const std::string& name) {
   if (ring.size() < 3)
-    return "a polygon ring needs at least 3 vertices, it has " + std::to_string(ring.size());
+    return name + " needs at least 3 vertices, it has " + std::to_string(ring.size());
   for (std::size_t k = 0; k < ring.size(); ++k)
     if (ring[k] == vertex(ring, k + 1))
-      return "vertices " + std::to_string(k + 1) + " and " + std::to_string((k + 1) % ring.size() + 1) +
-             " are the same point " + point_text(ring[k]);
-  if (twice_signed_area(ring) == 0) return "the polygon ring encloses no area";
+      return name + " has the same point " + point_text(ring[k]) + " as vertices " +
+             std::to_string(k + 1) + " and " + std::to_string((k + 1) % ring.size() + 1);
+  if (twice_signed_area(ring) == 0) return name + " encloses no area";
   if (const auto meeting = self_meeting(ring))
-    return "the ring crosses itself: edges " + edge_text(ring, meeting->edge_a) + " and " +
+    return name + " crosses itself: edges " + edge_text(ring, meeting->edge_a) + " and " +
            edge_text(ring, meeting->edge_b) + " meet at " + point_text(meeting->point) +
-           " (a polygon ring must be simple)";
+           " (a ring must be simple)";
   return {};
 }
 
@@ -159,7 +160,7 @@ std::optional<Meeting> rings_meet(const Ring& a, const Ring& b) {
 
 std::vector<RingProblem> polygon_problems(const Ring& outer, const std::vector<Ring>& holes) {
   std::vector<RingProblem> problems;
-  if (std::string problem = ring_problem(outer); !problem.empty()) {
+  if (std::string problem = ring_problem(outer, "the polygon's outer ring"); !problem.empty()) {
     problems.push_back({-1, problem});
     return problems;  // holes cannot be placed in a ring that is not one
   }
@@ -167,8 +168,8 @@ std::vector<RingProblem> polygon_problems(const Ring& outer, const std::vector<R
   for (std::size_t h = 0; h < holes.size(); ++h) {
     const Ring& hole = holes[h];
     const int ring = static_cast<int>(h);
-    if (std::string problem = ring_problem(hole); !problem.empty()) {
-      problems.push_back({ring, hole_text(h) + ": " + problem});
+    if (std::string problem = ring_problem(hole, hole_text(h)); !problem.empty()) {
+      problems.push_back({ring, problem});
     } else if (const auto meeting = rings_meet(hole, outer)) {
       problems.push_back({ring, hole_text(h) + " crosses the outer ring: its edge " +
                                     edge_text(hole, meeting->edge_a) + " and the outer ring's edge " +
@@ -188,7 +189,8 @@ std::vector<RingProblem> polygon_problems(const Ring& outer, const std::vector<R
       const Ring& first = holes[valid[p]];
       const Ring& second = holes[valid[q]];
       const int ring = static_cast<int>(valid[q]);
-      const std::string names = hole_text(valid[p]) + " and " + hole_text(valid[q]);
+      const std::string names = "holes " + std::to_string(valid[p] + 1) + " and " +
+                                std::to_string(valid[q] + 1) + " of the polygon";
       if (const auto meeting = rings_meet(first, second)) {
         problems.push_back({ring, names + " overlap: edge " + edge_text(first, meeting->edge_a) +
                                       " of the one and edge " + edge_text(second, meeting->edge_b) +

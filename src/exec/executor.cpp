@@ -54,7 +54,10 @@ Executor::Executor(const plan::Plan& plan, ParticleStore& store, GhostBoundary* 
     throw std::logic_error("plan and particle store differ in dimension");
   for (std::size_t k = 0; k < plan.fields.size(); ++k)
     store_field_.push_back(field_for(plan.fields[k], static_cast<int>(k), store));
-  if (ghosts_ != nullptr) ghosts_->set_image_fields(image_fields(plan, store_field_));
+  if (ghosts_ != nullptr) {
+    ghosts_->set_image_fields(image_fields(plan, store_field_));
+    search_.set_pair_filter(ghosts_->pair_filter());  // visibility across polygon walls
+  }
   search_.set_domain(domain_lower, domain_upper);
   search_.set_threads(threads_);
   // Debugging and measuring knobs (executor.hpp).

@@ -137,6 +137,7 @@ RunOutput::RunOutput(const Model& model, const plan::Plan& plan, ParticleStore& 
   std::vector<std::string> columns = standard_diagnostic_columns();
   for (const auto& [name, program] : plan.diagnostics) columns.push_back(name);
   columns.push_back("capped_iterations");
+  columns.push_back("confined_particles");
   const std::string table = directory_ + "/diagnostics.csv";
   diagnostics_ = std::make_unique<io::CsvWriter>(resume_or_start(
       frames_written, [&] { return io::CsvWriter::resume(table, columns, frames_written); },
@@ -165,7 +166,7 @@ RunOutput::RunOutput(const Model& model, const plan::Plan& plan, ParticleStore& 
 std::string RunOutput::collection_path() const { return directory_ + "/" + model_.name + ".pvd"; }
 
 void RunOutput::write_frame(double t, std::uint64_t step, double dt,
-                            std::uint64_t capped_iterations) {
+                            std::uint64_t capped_iterations, std::uint64_t confined_particles) {
   executor_.run(plan_.output_only);
   std::vector<double> row = {t, static_cast<double>(step), dt};
   const GlobalQuantities q = global_quantities(store_, 0, volume_field_, velocity_field_);
@@ -176,6 +177,7 @@ void RunOutput::write_frame(double t, std::uint64_t step, double dt,
                                            : std::numeric_limits<double>::quiet_NaN());
   }
   row.push_back(static_cast<double>(capped_iterations));
+  row.push_back(static_cast<double>(confined_particles));
 
   for (SetOutput& set : sets_) {
     const std::string file = io::numbered_file_name(set.stem, frames_written_, ".vtp");

@@ -128,6 +128,7 @@ bool Simulation::set_up(DiagnosticSink& diagnostics) {
                                          model_.domain_lower.data(), model_.domain_upper.data(),
                                          options_.threads);
   int frames_written = 0;
+  std::uint64_t confined_before_restart = 0;
   if (restart) {
     try {
       io::restore_checkpoint(*checkpoint, *store_);
@@ -142,11 +143,13 @@ bool Simulation::set_up(DiagnosticSink& diagnostics) {
     frames_written = checkpoint->output_index;
     for (const auto& [key, value] : checkpoint->extra)
       if (key == "capped_iterations") capped_iterations_ = std::stoull(value);
+      else if (key == "confined_particles") confined_before_restart = std::stoull(value);
   }
 
   FieldId velocity = field("v");
   if (velocity >= 0 && store_->field_type(velocity) != FieldType::Vector) velocity = -1;
   context_ = std::make_unique<StepContext>(plan_, *store_, *executor_, walls_.get(), velocity);
+  context_->set_confined_particles(confined_before_restart);
   state_fields_ = {store_->position()};
   for (const plan::GroupPlan& group : plan_.groups)
     for (const auto& [target, rate] : group.rates) {
@@ -253,7 +256,7 @@ std::optional<NumericalFailure> Simulation::find_initial_failure() const {
 
 void Simulation::write_frame(RunObserver* observer) {
   context_->set_time(time_, dt_);
-  output_->write_frame(time_, step_, dt_, capped_iterations_);
+  output_->write_frame(time_, step_, dt_, capped_iterations_, context_->confined_particles());
   const std::string file = output_->directory() + "/" +
                            io::numbered_file_name(model_.name, output_->frames_written() - 1, ".vtp");
   log("frame " + std::to_string(output_->frames_written() - 1) + " at t = " + number_text(time_) +
@@ -264,7 +267,9 @@ void Simulation::write_frame(RunObserver* observer) {
 std::string Simulation::write_checkpoint() {
   const io::RunClock clock{time_, dt_, step_, output_->frames_written()};
   const std::string path = output_->write_checkpoint(
-      options_.case_hash, clock, {{"capped_iterations", std::to_string(capped_iterations_)}});
+      options_.case_hash, clock,
+      {{"capped_iterations", std::to_string(capped_iterations_)},
+       {"confined_particles", std::to_string(context_->confined_particles())}});
   log("checkpoint " + path);
   return path;
 }

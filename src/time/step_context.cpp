@@ -51,7 +51,11 @@ void StepContext::advance(int set, int field, int rate, double scale) {
 void StepContext::field_changed(int field) {
   if (field < 0 || field >= static_cast<int>(moves_neighbours_.size()) || !moves_neighbours_[field])
     return;
-  if (field == 0 && walls_ != nullptr && !walls_->empty()) walls_->confine(store_, velocity_field_);
+  if (field == 0 && walls_ != nullptr && !walls_->empty()) {
+    std::size_t reflected = 0;
+    walls_->confine(store_, velocity_field_, &reflected);
+    confined_particles_ += reflected;
+  }
   executor_.positions_changed();
 }
 

@@ -44,6 +44,12 @@ class StepContext {
   const std::vector<std::string>& capped_groups() const { return capped_groups_; }
   void clear_capped_groups() { capped_groups_.clear(); }
 
+  /// Real particles a wall has pushed back into the water since the run began (each push of
+  /// each particle counts once per confinement; periodic wraps do not count).
+  std::uint64_t confined_particles() const { return confined_particles_; }
+  /// The count a restarted run continues from.
+  void set_confined_particles(std::uint64_t count) { confined_particles_ = count; }
+
  private:
   const plan::Plan& plan_;
   ParticleStore& store_;
@@ -52,6 +58,7 @@ class StepContext {
   FieldId velocity_field_;
   std::vector<bool> moves_neighbours_;  ///< per plan field: x or a radius field of a pair stage
   std::vector<std::string> capped_groups_;
+  std::uint64_t confined_particles_ = 0;
 };
 
 class TimeIntegrator {

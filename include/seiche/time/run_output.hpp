@@ -5,7 +5,8 @@
 ///   `<name>_<set>_NNNNNN.vtp` in `<name>_<set>.pvd` for every other set (NNNNNN the frame
 ///   number); real particles only, ghosts never;
 /// - `diagnostics.csv`, a row per frame: t, step, dt, particles, volume, kinetic_energy,
-///   max_speed, the case's diagnostic columns, then capped_iterations (see docs/integrators.md);
+///   max_speed, the case's diagnostic columns, then capped_iterations (see docs/integrators.md)
+///   and confined_particles (particles a wall pushed back into the water, boundary.hpp);
 /// - `probe_<name>.csv` per probe or transect, a row per point per frame: t, point, x[, y[, z]],
 ///   then each field (vectors as name.x, name.y, name.z; tensors as name.xx, name.xy, ... row by
 ///   row);
@@ -50,7 +51,9 @@ class RunOutput {
 
   /// Writes frame number frames_written() at time `t`: runs the plan's output-only program and
   /// the diagnostics columns, then the .vtp files, the collections, diagnostics and probe rows.
-  void write_frame(double t, std::uint64_t step, double dt, std::uint64_t capped_iterations);
+  /// `capped_iterations` and `confined_particles` are the run's counts so far (the last columns).
+  void write_frame(double t, std::uint64_t step, double dt, std::uint64_t capped_iterations,
+                   std::uint64_t confined_particles);
   /// Writes checkpoints/<name>_<step>.chk; returns its path.
   std::string write_checkpoint(const std::string& case_hash, const io::RunClock& clock,
                                std::vector<std::pair<std::string, std::string>> extra);
