@@ -8,7 +8,8 @@ seiche_add_test(test_case
     parameters_test.cpp
     schema_reference_test.cpp
     source_position_test.cpp
-  LIBS seiche_case
+    wall_schema_test.cpp
+  LIBS seiche_case seiche_particles
   LABELS case)
 
 # Model files: reading needs the compiler too (errors inside a model's expressions).

@@ -12,13 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "seiche/core/polygon_rings.hpp"
 #include "seiche/particles/boundary.hpp"
 #include "seiche/particles/neighbour_search.hpp"
 
 namespace seiche {
 namespace {
 
-enum class Walls { Open, Periodic, MirrorAxes, BoxWall, PeriodicAndMirror, Ellipse };
+enum class Walls { Open, Periodic, MirrorAxes, BoxWall, PeriodicAndMirror, Ellipse, Polygon };
 
 struct SkinCase {
   std::string name;
@@ -34,6 +35,25 @@ bool inside_ellipse(const double* x) {
   const double u = (x[0] - kEllipseCentre[0]) / kEllipseAxes[0];
   const double v = (x[1] - kEllipseCentre[1]) / kEllipseAxes[1];
   return u * u + v * v < 1.0;
+}
+
+/// A shoreline with a spit of land thinner than a radius from the top and an island near the
+/// bottom shore (docs/particles.md, "Polygon walls").
+Boundary polygon_lake() {
+  Boundary wall;
+  wall.kind = Boundary::Kind::Wall;
+  wall.shape.kind = Shape::Kind::Polygon;
+  wall.shape.vertices = {{0.05, 0.05}, {0.95, 0.05}, {0.95, 0.95}, {0.53, 0.95},
+                         {0.51, 0.4},  {0.49, 0.4},  {0.47, 0.95}, {0.05, 0.95}};
+  wall.shape.holes = {{{0.2, 0.1}, {0.3, 0.1}, {0.3, 0.2}, {0.2, 0.2}}};
+  return wall;
+}
+
+bool inside_polygon_lake(const double* x) {
+  const Boundary lake = polygon_lake();
+  bool water = polygon_rings::inside_ring(lake.shape.vertices, {x[0], x[1]});
+  for (const auto& hole : lake.shape.holes) water = water && !polygon_rings::inside_ring(hole, {x[0], x[1]});
+  return water;
 }
 
 std::vector<Boundary> boundaries_for(const SkinCase& c) {
@@ -66,6 +86,9 @@ std::vector<Boundary> boundaries_for(const SkinCase& c) {
       boundaries.push_back(wall);
       break;
     }
+    case Walls::Polygon:
+      boundaries.push_back(polygon_lake());
+      break;
     case Walls::Ellipse: {
       Boundary wall;
       wall.kind = Boundary::Kind::Wall;
@@ -101,6 +124,7 @@ struct SkinStore {
     while (positions.size() < count * c.dimension) {
       double x[3] = {unit(random), unit(random), unit(random)};
       if (c.walls == Walls::Ellipse && !inside_ellipse(x)) continue;
+      if (c.walls == Walls::Polygon && !inside_polygon_lake(x)) continue;
       positions.insert(positions.end(), x, x + c.dimension);
     }
     store.add_set("fluid");
@@ -162,6 +186,7 @@ class SkinFixture {
         random_(seed + 1) {
     search_.set_domain(kLower, kUpper);
     search_.set_threads(2);
+    search_.set_pair_filter(walls_.pair_filter());
   }
 
   ParticleStore& store() { return data_.store; }
@@ -194,6 +219,7 @@ class SkinFixture {
     NeighbourSearch search(case_.dimension);
     search.set_domain(kLower, kUpper);
     search.set_threads(1);
+    search.set_pair_filter(walls.pair_filter());
     search.build(fresh, radius());
     expect_same_store(store(), fresh);
     expect_same_list(search_.list(), search.list());
@@ -292,6 +318,7 @@ std::vector<SkinCase> every_skin_case() {
     if (d >= 2) cases.push_back({"periodic_and_mirror_" + D, d, Walls::PeriodicAndMirror});
   }
   cases.push_back({"ellipse_2d", 2, Walls::Ellipse});
+  cases.push_back({"polygon_with_hole_2d", 2, Walls::Polygon});
   return cases;
 }
 
