@@ -138,10 +138,10 @@ const std::vector<BadCase>& bad_cases() {
       {"PolygonWithTwoVertices", {{box_line, "    <polygon vertices=\"0, 0; 10, 0\"/>\n"}}, {},
        "<polygon> needs at least 3 vertices, it has 2", 12},
       // Polygons with holes (core/polygon_rings.hpp): each bad ring at its own element's line.
-      {"PolygonCrossingItself", {{box_line, "    <polygon vertices=\"0, 0; L, L; L, 0; 0, L\"/>\n"}}, {},
-       "the polygon's outer ring crosses itself: edges 1-2 and 3-4 meet at (50, 50)", 12},
+      {"PolygonCrossingItself", {{box_line, "    <polygon vertices=\"0, 0; L, L; L, 0; 0, L/2\"/>\n"}}, {},
+       "the polygon's outer ring crosses itself: edges 1-2 and 3-4 meet at (33.33333333, 33.33333333) (a ring must be simple)", 12},
       {"PolygonFoldingBackOnItself", {{box_line, "    <polygon vertices=\"0, 0; L, 0; L, L; L, L/2\"/>\n"}}, {},
-       "the polygon's outer ring crosses itself: edges 2-3 and 3-4 meet at (100, 100)", 12},
+       "the polygon's outer ring crosses itself: edges 2-3 and 4-1 meet at (100, 50)", 12},
       {"PolygonWithRepeatedVertex", {{box_line, "    <polygon vertices=\"0, 0; L, 0; L, 0; L, L\"/>\n"}}, {},
        "the polygon's outer ring has the same point (100, 0) as vertices 2 and 3", 12},
       {"PolygonWithoutArea", {{box_line, "    <polygon vertices=\"0, 0; L/2, L/2; L, L\"/>\n"}}, {},
@@ -153,8 +153,8 @@ const std::vector<BadCase>& bad_cases() {
        {{box_line, "    <polygon vertices=\"0, 0; L, 0; L, L; 0, L\">\n      <hole vertices=\"10, 10; 20, 20; 30, 30\"/>\n    </polygon>\n"}},
        {}, "<hole> encloses no area", 13},
       {"HoleCrossingItself",
-       {{box_line, "    <polygon vertices=\"0, 0; L, 0; L, L; 0, L\">\n      <hole vertices=\"10, 10; 30, 30; 30, 10; 10, 30\"/>\n    </polygon>\n"}},
-       {}, "hole 1 of the polygon crosses itself: edges 1-2 and 3-4 meet at (20, 20)", 13},
+       {{box_line, "    <polygon vertices=\"0, 0; L, 0; L, L; 0, L\">\n      <hole vertices=\"10, 10; 30, 30; 30, 10; 10, 20\"/>\n    </polygon>\n"}},
+       {}, "hole 1 of the polygon crosses itself: edges 1-2 and 3-4 meet at (16.66666667, 16.66666667)", 13},
       {"HoleOutsideTheShoreline",
        {{box_line, "    <polygon vertices=\"0, 0; L/2, 0; L/2, L; 0, L\">\n      <hole vertices=\"60, 10; 70, 10; 70, 20\"/>\n    </polygon>\n"}},
        {}, "hole 1 of the polygon lies outside the outer ring (its vertex 1 (60, 10) is not inside it", 13},
@@ -164,7 +164,7 @@ const std::vector<BadCase>& bad_cases() {
       {"HolesOverlapping",
        {{box_line, "    <polygon vertices=\"0, 0; L, 0; L, L; 0, L\">\n      <hole vertices=\"10, 10; 40, 10; 40, 40; 10, 40\"/>\n"
                    "      <hole vertices=\"30, 30; 60, 30; 60, 60; 30, 60\"/>\n    </polygon>\n"}},
-       {}, "holes 1 and 2 of the polygon overlap: edge 2-3 of the one and edge 1-2 of the other meet at (40, 30)", 14},
+       {}, "holes 1 and 2 of the polygon overlap: edge 3-4 of the one and edge 4-1 of the other meet at (30, 40)", 14},
       {"HoleInsideAHole",
        {{box_line, "    <polygon vertices=\"0, 0; L, 0; L, L; 0, L\">\n      <hole vertices=\"10, 10; 60, 10; 60, 60; 10, 60\"/>\n"
                    "      <hole vertices=\"20, 20; 30, 20; 30, 30\"/>\n    </polygon>\n"}},
@@ -177,9 +177,9 @@ const std::vector<BadCase>& bad_cases() {
                              "    </wall>\n  </boundaries>\n  <equations>\n"}},
        {}, "<polygon> needs a 2D case (this one is 3D)", 17},
       {"PolygonWallCrossingItself",
-       {{"  <equations>\n", "  <boundaries>\n    <wall>\n      <polygon vertices=\"0, 0; L, L; L, 0; 0, L\"/>\n"
+       {{"  <equations>\n", "  <boundaries>\n    <wall>\n      <polygon vertices=\"0, 0; L, L; L, 0; 0, L/2\"/>\n"
                              "    </wall>\n  </boundaries>\n  <equations>\n"}},
-       {}, "the polygon's outer ring crosses itself: edges 1-2 and 3-4 meet at (50, 50)", 17},
+       {}, "the polygon's outer ring crosses itself: edges 1-2 and 3-4 meet at (33.33333333, 33.33333333) (a ring must be simple)", 17},
       {"RegionWall",
        {{"  <equations>\n", "  <boundaries>\n    <wall>\n      <region>x.x &lt; 5</region>\n"
                              "    </wall>\n  </boundaries>\n  <equations>\n"}},
