@@ -2,6 +2,8 @@
 // neighbour-list build and a density sum over the list, on a jittered 2D square lattice of unit
 // spacing whose support radius gives about 21, 34 or 50 neighbours (self included); 1e4 to 1e6
 // particles; one and two threads. Results and the exact commands: docs/benchmarks.md.
+// BM_BasinPairBuild: the ghosts' rebuild and the list inside a disc of about 50k particles with
+// no wall, its ellipse wall, or a 500-vertex polygon wall (docs/particles.md, "Polygon walls").
 //
 // Two ways to run it:
 // - as a Google Benchmark binary (every flag of the library), one benchmark after the other;
@@ -33,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "seiche/particles/boundary.hpp"
 #include "seiche/particles/cell_grid.hpp"
 #include "seiche/particles/kernel.hpp"
 #include "seiche/particles/neighbour_search.hpp"
@@ -265,6 +268,79 @@ void register_google_benchmarks() {
     }
 }
 
+// --- walls: the pair build inside a basin ------------------------------------------------------
+
+/// About 50k particles (jittered unit lattice, ~21 neighbours) filling a disc of radius 126,
+/// sorted by cell, and the disc's wall: none, the ellipse (a circle), or a 500-vertex polygon.
+/// The timed operation is what the executor does at each full build: the ghosts' rebuild, then
+/// the list (for the polygon with its visibility filter).
+struct Basin {
+  static constexpr double kRadius = 126.0, kCentre = 130.0;
+  ParticleStore store{2};
+  FieldId radius = -1;
+  std::vector<seiche::Boundary> walls;
+  Basin(const std::string& wall) {
+    std::mt19937 random(42);
+    std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+    std::vector<double> positions;
+    for (int j = 0; j < 260; ++j)
+      for (int i = 0; i < 260; ++i) {
+        const double x = i + 0.5 + jitter(random), y = j + 0.5 + jitter(random);
+        if (std::hypot(x - kCentre, y - kCentre) < kRadius - 0.5) positions.insert(positions.end(), {x, y});
+      }
+    store.add_set("fluid");
+    store.append_particles(0, positions.size() / 2, positions.data());
+    radius = store.add_field("R", FieldType::Scalar);
+    store.add_field("v", FieldType::Vector);
+    std::fill_n(store.component(radius, 0), store.real_count(), std::sqrt(21 / M_PI));
+    seiche::Boundary boundary;
+    boundary.kind = seiche::Boundary::Kind::Wall;
+    if (wall == "ellipse") {
+      boundary.shape.kind = seiche::Shape::Kind::Ellipse;
+      boundary.shape.centre = {kCentre, kCentre, 0};
+      boundary.shape.semi_axes = {kRadius, kRadius, 0};
+      walls.push_back(boundary);
+    } else if (wall == "polygon") {
+      boundary.shape.kind = seiche::Shape::Kind::Polygon;
+      for (int k = 0; k < 500; ++k)
+        boundary.shape.vertices.push_back({kCentre + kRadius * std::cos(2 * M_PI * k / 500),
+                                           kCentre + kRadius * std::sin(2 * M_PI * k / 500)});
+      walls.push_back(boundary);
+    }
+    NeighbourSearch search(2);
+    search.set_domain(lower, upper);
+    search.sort(store, radius);
+  }
+  static constexpr double lower[2] = {0, 0}, upper[2] = {260, 260};
+};
+
+void register_wall_benchmarks() {
+  for (const char* wall : {"none", "ellipse", "polygon"}) {
+    const std::string name = std::string("BM_BasinPairBuild/wall:") + wall + "/threads:2";
+    benchmark::RegisterBenchmark(name.c_str(), [wall](benchmark::State& state) {
+      Basin basin(wall);
+      seiche::GhostBoundary ghosts(basin.walls, 2, Basin::lower, Basin::upper);
+      NeighbourSearch search(2);
+      search.set_domain(Basin::lower, Basin::upper);
+      search.set_threads(2);
+      search.set_pair_filter(ghosts.pair_filter());
+      const auto build = [&] {
+        if (!ghosts.empty()) ghosts.rebuild(basin.store, basin.radius);
+        search.build(basin.store, basin.radius);
+      };
+      build();  // warmed: every buffer grown
+      for (auto _ : state) build();
+      state.counters["particles"] = static_cast<double>(basin.store.real_count());
+      state.counters["ghosts"] = static_cast<double>(basin.store.ghost_count());
+      state.counters["pairs"] = static_cast<double>(search.list().pair_count());
+    })
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond)
+        ->Repetitions(9)
+        ->ReportAggregatesOnly(true);
+  }
+}
+
 // --- the interleaved run -----------------------------------------------------------------------
 
 double process_cpu_seconds() {
@@ -431,6 +507,7 @@ int main(int argc, char** argv) {
     }
   }
   register_google_benchmarks();
+  register_wall_benchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::RunSpecifiedBenchmarks();

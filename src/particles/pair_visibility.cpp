@@ -72,6 +72,15 @@ void drop_hidden_pairs(const std::vector<HidingWall>& walls, const std::vector<G
   for (std::size_t k = 0; k < store.size(); ++k) largest = std::max(largest, radius[k]);
   const std::vector<char> near = near_walls(walls, x, real, 0.5 * largest * (1.0 + 1e-9), threads);
 
+  // A ring's image that lies in the water (it went through land thinner than twice its
+  // distance) stands for no land: no pair sees it.
+  std::vector<char> image_in_water(ghosts.size(), 0);
+  for (std::size_t g = 0; g < ghosts.size(); ++g) {
+    if (ghosts[g].wall < 0) continue;
+    const double at[2] = {x[0][real + g], x[1][real + g]};
+    for (const HidingWall& wall : walls) image_in_water[g] = image_in_water[g] || wall.edges->in_water(at);
+  }
+
   std::vector<std::uint32_t> kept(real, 0);
   bool dropped = false;
   const auto rows = static_cast<std::ptrdiff_t>(real);
@@ -91,7 +100,8 @@ void drop_hidden_pairs(const std::vector<HidingWall>& walls, const std::vector<G
                  segment_hidden(walls, from, to, -1, no_edges);
       } else {
         const GhostWallPoint& made = ghosts[j - real];
-        hidden = made.wall >= 0 ? segment_hidden(walls, from, made.point, made.wall, made.edges)
+        hidden = made.wall >= 0 ? image_in_water[j - real] ||
+                                      segment_hidden(walls, from, made.point, made.wall, made.edges)
                                 : segment_hidden(walls, from, to, -1, no_edges);
       }
       row[count] = j;

@@ -27,9 +27,10 @@ struct HidingWall {
 
 /// Drops from `list` (rows of the real particles of `store`, j real or ghost) the pairs that
 /// the visibility rule hides: a real pair (i, j) whose segment x_i x_j meets an edge of a hiding
-/// wall; a ghost pair (i, g), g the image of a ring made at wall point p, whose segment x_i p
-/// meets an edge other than those holding p; a pair with any other ghost g whose segment x_i x_g
-/// meets an edge. Rows keep their order. `radius`: every particle's support radius.
+/// wall; a ghost pair (i, g), g the image of a ring made at wall point p, when g lies in the
+/// water or the segment x_i p meets an edge other than those holding p; a pair with any other
+/// ghost g whose segment x_i x_g meets an edge. Rows keep their order. `radius`: every
+/// particle's support radius.
 void drop_hidden_pairs(const std::vector<HidingWall>& walls, const std::vector<GhostWallPoint>& ghosts,
                        const ParticleStore& store, const double* radius, NeighbourList& list,
                        int threads);

@@ -192,7 +192,8 @@ std::vector<Pair> expected_pairs(const Scene& scene, const std::vector<Image>& i
     for (const Image& image : images) {
       const double dx = xi[0] - image.position[0], dy = xi[1] - image.position[1];
       const double reach = std::max(R[i], R[image.source]);
-      if (dx * dx + dy * dy < reach * reach && (!visibility || !brute.hidden(xi, image.wall_point, 1e-9)))
+      if (dx * dx + dy * dy < reach * reach &&
+          (!visibility || (!scene.in_water(image.position) && !brute.hidden(xi, image.wall_point, 1e-9))))
         pairs.emplace_back(i, image.source, image.ring);
     }
   }
@@ -306,7 +307,8 @@ TEST(PolygonWall, ThinPeninsulaHidesThePairsAcrossIt) {
 }
 
 TEST(PolygonWall, IslandNearTheShoreGivesAnImagePerRing) {
-  // A square island 1.5 off the bottom shore and a triangular one in open water.
+  // A square island 1.5 off the bottom shore and a triangular one in open water, narrower than
+  // twice a radius near its corners (images that come out in the water on its other side).
   const Boundary wall = polygon_wall({{0, 0}, {60, 0}, {60, 40}, {0, 40}},
                                      {{{10, 1.5}, {10, 8}, {20, 8}, {20, 1.5}}, {{35, 15}, {50, 20}, {40, 30}}});
   Scene scene(wall, 7);

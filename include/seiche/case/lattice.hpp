@@ -11,8 +11,8 @@
 ///   shifted by +dx/4 and odd rows by -dx/4 from the square positions (x = lower + (k + 3/4) dx,
 ///   then (k + 1/4) dx), so each point has six neighbours at distance dx and a box holds the
 ///   same number of points in every row;
-/// - Box, Ellipse (ellipsoid in 3D, interval in 1D), Polygon (2D, even-odd rule) are filled
-///   exactly; a Region shape yields the candidate points of the domain box (its test is a compiled
+/// - Box, Ellipse (ellipsoid in 3D, interval in 1D), Polygon (2D, even-odd rule over the outer
+///   ring and its holes: inside the outer ring, outside every hole) are filled exactly; a Region shape yields the candidate points of the domain box (its test is a compiled
 ///   expression run later by the simulation code, see expr::compile_model).
 /// Jitter (ParticleSet::jitter, a fraction of dx, below 1/2) then moves every coordinate by a
 /// uniform random amount in [-jitter dx, +jitter dx], reproducibly from ParticleSet::jitter_seed
