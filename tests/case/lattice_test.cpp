@@ -184,28 +184,27 @@ TEST(LatticePolygon, WithHolesFillsTheWaterOnlyCountedAgainstWindingNumbers) {
   // (clockwise and counter-clockwise: orientation must not matter).
   set.shape.vertices = {{0, 0}, {9.9, 0}, {9.9, 4.3}, {4.2, 4.3}, {4.2, 10.1}, {0, 10.1}};
   set.shape.holes = {{{1, 1}, {1, 3.05}, {3.11, 3.05}, {3.11, 1}}, {{1, 6}, {3.3, 7.1}, {1.2, 9}}};
+  const auto in_water = [&](double x, double y) {
+    bool water = winding_number(set.shape.vertices, x, y) != 0;
+    for (const auto& hole : set.shape.holes) water = water && winding_number(hole, x, y) == 0;
+    return water;
+  };
   const auto points = lattice_positions(set, 2, wide_lower, wide_upper);
   std::size_t expected = 0;
   for (long long j = 0; j < 40; ++j)
     for (long long i = 0; i < 40; ++i) {
       const double x = (i + 0.5) * 0.37, y = (j + 0.5) * 0.37;
-      bool water = winding_number(set.shape.vertices, x, y) != 0;
-      for (const auto& hole : set.shape.holes) water = water && winding_number(hole, x, y) == 0;
-      if (water) ++expected;
+      if (in_water(x, y)) ++expected;
     }
   EXPECT_EQ(points.size(), expected);
   EXPECT_EQ(lattice_point_count(set, 2, wide_lower, wide_upper), expected);
   for (const LatticePoint& point : points) {
-    bool water = winding_number(set.shape.vertices, point[0], point[1]) != 0;
-    for (const auto& hole : set.shape.holes) water = water && winding_number(hole, point[0], point[1]) == 0;
-    EXPECT_TRUE(water) << point[0] << ", " << point[1];
+    EXPECT_TRUE(in_water(point[0], point[1])) << point[0] << ", " << point[1];
   }
   // Jittered points stay in the water too.
   set.jitter = 0.45;
   for (const LatticePoint& point : lattice_positions(set, 2, wide_lower, wide_upper)) {
-    bool water = winding_number(set.shape.vertices, point[0], point[1]) != 0;
-    for (const auto& hole : set.shape.holes) water = water && winding_number(hole, point[0], point[1]) == 0;
-    EXPECT_TRUE(water) << point[0] << ", " << point[1];
+    EXPECT_TRUE(in_water(point[0], point[1])) << point[0] << ", " << point[1];
   }
 }
 

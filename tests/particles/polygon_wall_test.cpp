@@ -24,15 +24,6 @@ using Ring = std::vector<Point>;
 
 constexpr double kLower[3] = {-10, -10, 0}, kUpper[3] = {90, 90, 0};
 
-Boundary polygon_wall(const Ring& outer, const std::vector<Ring>& holes = {}) {
-  Boundary wall;
-  wall.kind = Boundary::Kind::Wall;
-  wall.shape.kind = Shape::Kind::Polygon;
-  wall.shape.vertices = outer;
-  wall.shape.holes = holes;
-  return wall;
-}
-
 // --- the brute force -------------------------------------------------------------------------
 
 double cross(const Point& u, const Point& v) { return u[0] * v[1] - u[1] * v[0]; }

@@ -54,6 +54,13 @@ TEST(WallConfinement, ParticleBouncingBetweenTwoWallsFollowsTheFoldedLine) {
   const ParticleStore& store = simulation->store();
   EXPECT_NEAR(store.component(store.position(), 0)[0], expected_x, 1e-9);
   EXPECT_EQ(store.component(simulation->field("v"), 0)[0], expected_v);
+  // Every bounce is one particle pushed back by a wall (u = 3, 6, ...: the walls, from u = 2.5):
+  // the last column of diagnostics.csv counts them.
+  const std::string table = read_text_file(options.output_directory + "/diagnostics.csv");
+  ASSERT_NE(table.find(",confined_particles\n"), std::string::npos);
+  const std::string last_row = table.substr(table.rfind('\n', table.size() - 2) + 1);
+  EXPECT_GE(std::floor(unfolded / 3.0), 2.0);
+  EXPECT_EQ(std::stod(last_row.substr(last_row.rfind(',') + 1)), std::floor(unfolded / 3.0));
 }
 
 }  // namespace

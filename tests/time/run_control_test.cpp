@@ -160,9 +160,22 @@ TEST(RunWarnings, GroupHittingItsIterationCapIsCountedNotAFailure) {
   EXPECT_EQ(simulation->store().component(simulation->field("w"), 0)[0], 3.0 * result.step);
   const std::string table = read_text_file(options.output_directory + "/diagnostics.csv");
   EXPECT_NE(table.find("capped_iterations"), std::string::npos);
-  const std::string last_row = table.substr(table.rfind('\n', table.size() - 2) + 1);
-  EXPECT_EQ(last_row.substr(last_row.rfind(',') + 1, std::to_string(result.step).size()),
-            std::to_string(result.step));
+  // The capped_iterations column of the last row (columns split at commas).
+  const auto fields = [](const std::string& line) {
+    std::vector<std::string> parts(1);
+    for (char c : line) {
+      if (c == ',') parts.emplace_back();
+      else if (c != '\n') parts.back() += c;
+    }
+    return parts;
+  };
+  const std::vector<std::string> header = fields(table.substr(0, table.find('\n')));
+  const std::vector<std::string> last_row = fields(table.substr(table.rfind('\n', table.size() - 2) + 1));
+  const auto column = std::find(header.begin(), header.end(), "capped_iterations") - header.begin();
+  ASSERT_LT(static_cast<std::size_t>(column), last_row.size());
+  EXPECT_EQ(last_row[column], std::to_string(result.step));
+  EXPECT_EQ(header.back(), "confined_particles");
+  EXPECT_EQ(last_row.back(), "0");  // no wall: nothing confined
   EXPECT_NE(read_text_file(options.output_directory + "/run.log").find("hit its iteration cap"),
             std::string::npos);
 }
