@@ -91,14 +91,17 @@ void drop_hidden_pairs(const std::vector<HidingWall>& walls, const std::vector<G
     std::uint32_t* row = list.neighbours.data() + list.offsets[i];
     const std::size_t length = list.offsets[i + 1] - list.offsets[i];
     std::uint32_t count = 0;
+    const bool near_i = near[i] != 0;
     for (std::size_t k = 0; k < length; ++k) {
       const std::uint32_t j = row[k];
-      const double to[2] = {x[0][j], x[1][j]};
       bool hidden = false;
       if (j < real) {
-        hidden = j != static_cast<std::uint32_t>(i) && (near[i] || near[j]) &&
-                 segment_hidden(walls, from, to, -1, no_edges);
+        if (j != static_cast<std::uint32_t>(i) && (near_i || near[j])) {
+          const double to[2] = {x[0][j], x[1][j]};
+          hidden = segment_hidden(walls, from, to, -1, no_edges);
+        }
       } else {
+        const double to[2] = {x[0][j], x[1][j]};
         const GhostWallPoint& made = ghosts[j - real];
         hidden = made.wall >= 0 ? image_in_water[j - real] ||
                                       segment_hidden(walls, from, made.point, made.wall, made.edges)
