@@ -14,6 +14,7 @@ add_library(seiche_case
   read_output.cpp
   read_parameters.cpp
   read_particles.cpp
+  read_polygon.cpp
   schema.cpp
   schema_reference.cpp
   structure_check.cpp

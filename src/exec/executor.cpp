@@ -70,7 +70,10 @@ Executor::Executor(const plan::Plan& plan, ParticleStore& store, GhostBoundary* 
     throw std::logic_error("plan and particle store differ in dimension");
   for (std::size_t k = 0; k < plan.fields.size(); ++k)
     store_field_.push_back(field_for(plan.fields[k], static_cast<int>(k), store));
-  if (ghosts_ != nullptr) ghosts_->set_image_fields(image_fields(plan, store_field_));
+  if (ghosts_ != nullptr) {
+    ghosts_->set_image_fields(image_fields(plan, store_field_));
+    search_.set_pair_filter(ghosts_->pair_filter());  // visibility across polygon walls
+  }
   for (const plan::Program* program : plan_programs(plan))
     for (const plan::Stage& stage : program->stages) prepared_.emplace(&stage, nullptr);
   search_.set_domain(domain_lower, domain_upper);

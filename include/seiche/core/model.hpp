@@ -136,7 +136,7 @@ struct ParticleSet {
 struct Boundary {
   enum class Kind { Wall, Periodic, Mirror };
   Kind kind = Kind::Wall;
-  Shape shape;  ///< Wall: the basin outline (box or ellipse); particles are kept inside it
+  Shape shape;  ///< Wall: the basin outline (a shape of the wall registry); particles are kept inside it
   int axis = -1;  ///< Periodic / Mirror: which box axis of the domain
   SourceLocation where;
 };
