@@ -40,6 +40,30 @@ std::string file_and_line(const SourceLocation& where) {
   return where.line > 0 ? where.file + ":" + std::to_string(where.line) : where.file;
 }
 
+namespace {
+
+/// The part of a source line an error echoes: the whole line when it is short, else a window of
+/// about kEchoWidth characters around the caret with "..." where it was cut (a 10 MB line of
+/// generated text must not be printed twice in full).
+constexpr std::size_t kEchoWidth = 160;
+
+struct EchoWindow {
+  std::string text;
+  std::size_t caret = 0;  ///< the caret's position in text
+};
+
+EchoWindow echo_window(const std::string& line, std::size_t caret) {
+  if (line.size() <= kEchoWidth) return {line, caret};
+  const std::size_t half = kEchoWidth / 2;
+  const std::size_t begin = caret > half ? std::min(caret - half, line.size() - kEchoWidth) : 0;
+  const std::size_t end = std::min(begin + kEchoWidth, line.size());
+  const std::string before = begin > 0 ? "... " : "";
+  const std::string after = end < line.size() ? " ..." : "";
+  return {before + line.substr(begin, end - begin) + after, before.size() + caret - begin};
+}
+
+}  // namespace
+
 std::string format(const Diagnostic& d) {
   std::ostringstream out;
   out << (d.where.file.empty() ? "<input>" : d.where.file);
@@ -53,8 +77,9 @@ std::string format(const Diagnostic& d) {
   if (!d.source_line.empty() && d.where.column > 0) {
     const std::string number = std::to_string(d.where.line);
     const std::string gutter(number.size() + 1, ' ');
-    out << "\n    " << number << " | " << d.source_line;
-    out << "\n    " << gutter << "| " << std::string(d.where.column - 1, ' ') << "^ column "
+    const EchoWindow echo = echo_window(d.source_line, static_cast<std::size_t>(d.where.column - 1));
+    out << "\n    " << number << " | " << echo.text;
+    out << "\n    " << gutter << "| " << std::string(echo.caret, ' ') << "^ column "
         << d.where.column;
   }
   return out.str();

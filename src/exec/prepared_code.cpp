@@ -131,186 +131,258 @@ bool match_pair_distance(const std::vector<plan::Instruction>& code,
 
 }  // namespace
 
-PreparedCode prepare_code(const plan::Stage& stage) {
+namespace {
+
+bool is_kernel(plan::OpCode op) {
+  return op == plan::OpCode::KernelValue || op == plan::OpCode::KernelGradientFactor;
+}
+
+/// Where each value (named by the index of the instruction that writes it) comes from and goes.
+struct ValueFlow {
+  std::vector<std::array<int, 3>> read_value;  ///< per instruction: the values of its operands
+  std::vector<int> last_use;                   ///< per value: its last reader (kLiveToEnd: stored)
+  std::vector<int> read_count;                 ///< per value: how many operand slots read it
+  std::vector<int> radius_read_count;          ///< per value: how many kernel ops read it as R
+  std::vector<int> final_values;               ///< the stored (or reduced) values
+  bool reduces = false;                        ///< a Reduction or Scalar stage
+};
+
+/// Every write starts a value; finds each value's readers. Throws std::logic_error when a
+/// register is read before any instruction writes it.
+ValueFlow trace_values(const plan::Stage& stage) {
   const std::vector<plan::Instruction>& code = stage.code;
-  const int count = static_cast<int>(code.size());
-  // Every write starts a value (named by its instruction index); find each value's last reader.
+  ValueFlow flow;
   std::vector<int> current(static_cast<std::size_t>(stage.register_count), -1);
-  std::vector<int> last_use(code.size(), -1);
-  std::vector<std::array<int, 3>> read_value(code.size(), {-1, -1, -1});
+  flow.last_use.assign(code.size(), -1);
+  flow.read_value.assign(code.size(), {-1, -1, -1});
   const auto value_of = [&](int reg) {
     if (reg >= static_cast<int>(current.size()) || current[reg] < 0)
       throw std::logic_error("plan stage '" + stage.description + "' reads register " +
                              std::to_string(reg) + " before writing it");
     return current[reg];
   };
-  for (int k = 0; k < count; ++k) {
+  for (std::size_t k = 0; k < code.size(); ++k) {
     const plan::Instruction& in = code[k];
     for (int o = 0; o < operand_count_of(in.op); ++o) {
       const int value = value_of(*operand_slot(const_cast<plan::Instruction&>(in), o));
-      read_value[k][o] = value;
-      last_use[value] = k;
+      flow.read_value[k][o] = value;
+      flow.last_use[value] = static_cast<int>(k);
     }
-    current[in.dst] = k;
+    current[in.dst] = static_cast<int>(k);
   }
-  std::vector<int> final_values;
-  const bool reduces =
+  flow.reduces =
       stage.kind == plan::Stage::Kind::Reduction || stage.kind == plan::Stage::Kind::Scalar;
-  if (reduces)
-    final_values.push_back(value_of(stage.reduction_register));
+  if (flow.reduces)
+    flow.final_values.push_back(value_of(stage.reduction_register));
   else
-    for (const plan::Store& store : stage.stores) final_values.push_back(value_of(store.reg));
-  for (int value : final_values) last_use[value] = kLiveToEnd;
-
-  // Superinstructions (pair stages): a field load read exactly once, by a binary arithmetic op,
-  // is absorbed into it; so is a support radius loaded at i that only kernel ops read (W and gradW
-  // of a stage often share it): each kernel then runs per particle i with one radius, 1/R computed
-  // once per particle.
-  const auto is_kernel = [](plan::OpCode op) {
-    return op == plan::OpCode::KernelValue || op == plan::OpCode::KernelGradientFactor;
-  };
-  std::vector<int> read_count(code.size(), 0), radius_read_count(code.size(), 0);
-  for (int k = 0; k < count; ++k) {
-    for (int o = 0; o < operand_count_of(code[k].op); ++o) ++read_count[read_value[k][o]];
-    if (is_kernel(code[k].op)) ++radius_read_count[read_value[k][1]];
+    for (const plan::Store& store : stage.stores) flow.final_values.push_back(value_of(store.reg));
+  for (int value : flow.final_values) flow.last_use[value] = kLiveToEnd;
+  flow.read_count.assign(code.size(), 0);
+  flow.radius_read_count.assign(code.size(), 0);
+  for (std::size_t k = 0; k < code.size(); ++k) {
+    for (int o = 0; o < operand_count_of(code[k].op); ++o) ++flow.read_count[flow.read_value[k][o]];
+    if (is_kernel(code[k].op)) ++flow.radius_read_count[flow.read_value[k][1]];
   }
-  std::vector<FusedOperands> fused(code.size());
-  std::vector<bool> absorbed(code.size(), false);
-  if (stage.kind == plan::Stage::Kind::Pair) {
-    for (int k = 0; k < count; ++k) {
-      const plan::OpCode op = code[k].op;
-      const bool kernel = is_kernel(op);
-      if (op != plan::OpCode::Add && op != plan::OpCode::Subtract && op != plan::OpCode::Multiply &&
-          op != plan::OpCode::Divide && !kernel)
+  return flow;
+}
+
+/// The superinstructions of a pair stage: field operands folded into their reader, pair distances
+/// fused into one instruction; `absorbed` marks the instructions that are no longer emitted.
+struct Fusion {
+  std::vector<FusedOperands> fused;      ///< per instruction
+  std::vector<bool> absorbed;            ///< per instruction
+  std::map<int, PairDistance> distance_at;  ///< by the index where the fused distance is emitted
+};
+
+/// A field load read exactly once, by a binary arithmetic op, is absorbed into it; so is a support
+/// radius loaded at i that only kernel ops read (W and gradW of a stage often share it): each
+/// kernel then runs per particle i with one radius, 1/R computed once per particle.
+void fuse_field_operands(const std::vector<plan::Instruction>& code, const ValueFlow& flow,
+                         Fusion& fusion) {
+  for (std::size_t k = 0; k < code.size(); ++k) {
+    const plan::OpCode op = code[k].op;
+    const bool kernel = is_kernel(op);
+    if (op != plan::OpCode::Add && op != plan::OpCode::Subtract && op != plan::OpCode::Multiply &&
+        op != plan::OpCode::Divide && !kernel)
+      continue;
+    for (int o = kernel ? 1 : 0; o < 2; ++o) {
+      const int value = flow.read_value[k][o];
+      const plan::Instruction& load = code[value];
+      const bool field_load =
+          load.op == plan::OpCode::LoadField || (load.op == plan::OpCode::LoadFieldJ && !kernel);
+      const int readers_allowed = kernel ? flow.radius_read_count[value] : 1;
+      if (!field_load || flow.read_count[value] != readers_allowed ||
+          flow.last_use[value] == kLiveToEnd)
         continue;
-      for (int o = kernel ? 1 : 0; o < 2; ++o) {
-        const int value = read_value[k][o];
-        const plan::Instruction& load = code[value];
-        const bool field_load =
-            load.op == plan::OpCode::LoadField || (load.op == plan::OpCode::LoadFieldJ && !kernel);
-        const int readers_allowed = kernel ? radius_read_count[value] : 1;
-        if (!field_load || read_count[value] != readers_allowed || last_use[value] == kLiveToEnd)
-          continue;
-        fused[k].source[o] =
-            load.op == plan::OpCode::LoadField ? OperandSource::FieldAtI : OperandSource::FieldAtJ;
-        fused[k].field[o] = load.field;
-        fused[k].component[o] = load.component;
-        absorbed[value] = true;
-      }
+      fusion.fused[k].source[o] =
+          load.op == plan::OpCode::LoadField ? OperandSource::FieldAtI : OperandSource::FieldAtJ;
+      fusion.fused[k].field[o] = load.field;
+      fusion.fused[k].component[o] = load.component;
+      fusion.absorbed[value] = true;
     }
   }
+}
 
-  // Pair distances (prepared_code.hpp): the chain from the component differences to the Sqrt
-  // becomes one instruction at the first difference.
-  std::map<int, PairDistance> distance_at;
-  if (stage.kind == plan::Stage::Kind::Pair) {
-    for (int k = 0; k < count; ++k) {
-      PairDistance distance;
-      if (!match_pair_distance(code, read_value, read_count, last_use, k, distance)) continue;
-      // A difference already taken by another distance stays with it (only distances absorb a
-      // Subtract).
-      bool taken = false;
-      for (int c = 0; c < distance.dimension; ++c) taken = taken || absorbed[distance.component_value[c]];
-      if (taken) continue;
-      int first = k;
-      for (int c = 0; c < distance.dimension; ++c) {
-        first = std::min(first, distance.component_value[c]);
-        absorbed[distance.component_value[c]] = true;
-      }
-      for (int v : distance.chain) absorbed[v] = true;
-      absorbed[k] = true;
-      distance_at.emplace(first, distance);
-    }
-  }
-  // The last reader of each value among the instructions that are emitted (a fused field operand
-  // is no register read; a fused distance reads no register at all).
-  const auto from_register_of = [&](int k, int o) {
-    return o >= 2 || fused[k].source[o] == OperandSource::Register;
-  };
-  std::vector<int> live_last_use(code.size(), -1);
+/// Pair distances (prepared_code.hpp): the chain from the component differences to the Sqrt
+/// becomes one instruction at the first difference.
+void fuse_pair_distances(const std::vector<plan::Instruction>& code, const ValueFlow& flow,
+                         Fusion& fusion) {
+  const int count = static_cast<int>(code.size());
   for (int k = 0; k < count; ++k) {
-    if (is_uniform(code[k].op) || absorbed[k]) continue;
-    for (int o = 0; o < operand_count_of(code[k].op); ++o)
-      if (from_register_of(k, o)) live_last_use[read_value[k][o]] = k;
+    PairDistance distance;
+    if (!match_pair_distance(code, flow.read_value, flow.read_count, flow.last_use, k, distance))
+      continue;
+    // A difference already taken by another distance stays with it (only distances absorb a
+    // Subtract).
+    bool taken = false;
+    for (int c = 0; c < distance.dimension; ++c)
+      taken = taken || fusion.absorbed[distance.component_value[c]];
+    if (taken) continue;
+    int first = k;
+    for (int c = 0; c < distance.dimension; ++c) {
+      first = std::min(first, distance.component_value[c]);
+      fusion.absorbed[distance.component_value[c]] = true;
+    }
+    for (int v : distance.chain) fusion.absorbed[v] = true;
+    fusion.absorbed[k] = true;
+    fusion.distance_at.emplace(first, distance);
   }
-  for (int value : final_values) live_last_use[value] = kLiveToEnd;
+}
 
-  PreparedCode prepared;
-  std::vector<int> physical(code.size(), -1);
-  std::vector<std::uint16_t> free_registers;
-  const auto allocate = [&]() -> std::uint16_t {
-    if (!free_registers.empty()) {
-      const std::uint16_t reg = free_registers.back();
-      free_registers.pop_back();
+/// Block registers for the values, reused as soon as a value dies (a linear scan), and the code
+/// emitted with them.
+class RegisterAllocation {
+ public:
+  RegisterAllocation(const std::vector<plan::Instruction>& code, const ValueFlow& flow,
+                     const Fusion& fusion)
+      : code_(code), flow_(flow), fusion_(fusion), physical_(code.size(), -1) {
+    find_live_last_use();
+  }
+
+  PreparedCode run() {
+    assign_uniform_registers();
+    for (int k = 0; k < static_cast<int>(code_.size()); ++k) {
+      if (const auto at = fusion_.distance_at.find(k); at != fusion_.distance_at.end())
+        emit_distance(at->second);
+      if (!is_uniform(code_[k].op) && !fusion_.absorbed[k]) emit(k);
+    }
+    if (flow_.reduces)
+      prepared_.reduction_register = static_cast<std::uint16_t>(physical_[flow_.final_values[0]]);
+    else
+      for (int value : flow_.final_values)
+        prepared_.store_registers.push_back(static_cast<std::uint16_t>(physical_[value]));
+    return std::move(prepared_);
+  }
+
+ private:
+  bool from_register(int k, int o) const {
+    return o >= 2 || fusion_.fused[k].source[o] == OperandSource::Register;
+  }
+
+  /// The last reader of each value among the instructions that are emitted (a fused field operand
+  /// is no register read; a fused distance reads no register at all).
+  void find_live_last_use() {
+    live_last_use_.assign(code_.size(), -1);
+    for (int k = 0; k < static_cast<int>(code_.size()); ++k) {
+      if (is_uniform(code_[k].op) || fusion_.absorbed[k]) continue;
+      for (int o = 0; o < operand_count_of(code_[k].op); ++o)
+        if (from_register(k, o)) live_last_use_[flow_.read_value[k][o]] = k;
+    }
+    for (int value : flow_.final_values) live_last_use_[value] = kLiveToEnd;
+  }
+
+  std::uint16_t allocate() {
+    if (!free_registers_.empty()) {
+      const std::uint16_t reg = free_registers_.back();
+      free_registers_.pop_back();
       return reg;
     }
-    return static_cast<std::uint16_t>(prepared.register_count++);
-  };
-  // Uniform values keep their register for the whole stage; equal constants share one.
-  std::map<std::uint64_t, std::uint16_t> constant_register;
-  std::map<int, std::uint16_t> scalar_register;
-  for (int k = 0; k < count; ++k) {
-    const plan::Instruction& in = code[k];
-    if (in.op == plan::OpCode::Constant) {
-      const auto [at, added] =
-          constant_register.try_emplace(std::bit_cast<std::uint64_t>(in.value), 0);
-      if (added) at->second = allocate(), prepared.constants.emplace_back(at->second, in.value);
-      physical[k] = at->second;
-    } else if (in.op == plan::OpCode::LoadScalar) {
-      const auto [at, added] = scalar_register.try_emplace(in.slot, 0);
-      if (added) at->second = allocate(), prepared.scalar_loads.emplace_back(at->second, in.slot);
-      physical[k] = at->second;
+    return static_cast<std::uint16_t>(prepared_.register_count++);
+  }
+
+  /// Uniform values keep their register for the whole stage; equal constants share one.
+  void assign_uniform_registers() {
+    std::map<std::uint64_t, std::uint16_t> constant_register;
+    std::map<int, std::uint16_t> scalar_register;
+    for (std::size_t k = 0; k < code_.size(); ++k) {
+      const plan::Instruction& in = code_[k];
+      if (in.op == plan::OpCode::Constant) {
+        const auto [at, added] =
+            constant_register.try_emplace(std::bit_cast<std::uint64_t>(in.value), 0);
+        if (added) at->second = allocate(), prepared_.constants.emplace_back(at->second, in.value);
+        physical_[k] = at->second;
+      } else if (in.op == plan::OpCode::LoadScalar) {
+        const auto [at, added] = scalar_register.try_emplace(in.slot, 0);
+        if (added) at->second = allocate(), prepared_.scalar_loads.emplace_back(at->second, in.slot);
+        physical_[k] = at->second;
+      }
     }
   }
-  for (int k = 0; k < count; ++k) {
-    if (const auto at = distance_at.find(k); at != distance_at.end()) {
-      const PairDistance& distance = at->second;
-      plan::Instruction in = code[distance.root];
-      std::uint16_t* component_slot[3] = {&in.a, &in.b, &in.c};
-      std::vector<int> outputs(distance.component_value, distance.component_value + distance.dimension);
-      outputs.push_back(distance.root);
-      for (int v : outputs) physical[v] = allocate();
-      for (int c = 0; c < distance.dimension; ++c)
-        *component_slot[c] = static_cast<std::uint16_t>(physical[distance.component_value[c]]);
-      in.dst = static_cast<std::uint16_t>(physical[distance.root]);
-      FusedOperands operands;
-      operands.distance_dimension = distance.dimension;
-      operands.field[0] = distance.field;
-      prepared.block_code.push_back(in);
-      prepared.fused.push_back(operands);
-      for (int v : outputs)
-        if (live_last_use[v] < 0) free_registers.push_back(static_cast<std::uint16_t>(physical[v]));
-    }
-    plan::Instruction in = code[k];
-    if (is_uniform(in.op) || absorbed[k]) continue;
+
+  void emit_distance(const PairDistance& distance) {
+    plan::Instruction in = code_[distance.root];
+    std::uint16_t* component_slot[3] = {&in.a, &in.b, &in.c};
+    std::vector<int> outputs(distance.component_value, distance.component_value + distance.dimension);
+    outputs.push_back(distance.root);
+    for (int v : outputs) physical_[v] = allocate();
+    for (int c = 0; c < distance.dimension; ++c)
+      *component_slot[c] = static_cast<std::uint16_t>(physical_[distance.component_value[c]]);
+    in.dst = static_cast<std::uint16_t>(physical_[distance.root]);
+    FusedOperands operands;
+    operands.distance_dimension = distance.dimension;
+    operands.field[0] = distance.field;
+    prepared_.block_code.push_back(in);
+    prepared_.fused.push_back(operands);
+    for (int v : outputs)
+      if (live_last_use_[v] < 0) free_registers_.push_back(static_cast<std::uint16_t>(physical_[v]));
+  }
+
+  void emit(int k) {
+    plan::Instruction in = code_[k];
     const int operands = operand_count_of(in.op);
-    const auto from_register = [&](int o) { return from_register_of(k, o); };
+    const auto& read_value = flow_.read_value;
     for (int o = 0; o < operands; ++o)
-      if (from_register(o))
-        *operand_slot(in, o) = static_cast<std::uint16_t>(physical[read_value[k][o]]);
+      if (from_register(k, o))
+        *operand_slot(in, o) = static_cast<std::uint16_t>(physical_[read_value[k][o]]);
     // Operands whose value dies here free their register first, so dst may take one of them
     // (every block loop allows dst to alias an operand).
     for (int o = 0; o < operands; ++o) {
-      if (!from_register(o)) continue;
+      if (!from_register(k, o)) continue;
       const int value = read_value[k][o];
       const bool repeated =
           (o > 0 && read_value[k][0] == value) || (o > 1 && read_value[k][1] == value);
-      if (live_last_use[value] == k && !is_uniform(code[value].op) && !repeated)
-        free_registers.push_back(static_cast<std::uint16_t>(physical[value]));
+      if (live_last_use_[value] == k && !is_uniform(code_[value].op) && !repeated)
+        free_registers_.push_back(static_cast<std::uint16_t>(physical_[value]));
     }
-    physical[k] = allocate();
-    in.dst = static_cast<std::uint16_t>(physical[k]);
-    prepared.block_code.push_back(in);
-    prepared.fused.push_back(fused[k]);
-    if (live_last_use[k] < 0)
-      free_registers.push_back(in.dst);  // a dead value: its register is free again
+    physical_[k] = allocate();
+    in.dst = static_cast<std::uint16_t>(physical_[k]);
+    prepared_.block_code.push_back(in);
+    prepared_.fused.push_back(fusion_.fused[k]);
+    if (live_last_use_[k] < 0)
+      free_registers_.push_back(in.dst);  // a dead value: its register is free again
   }
-  if (reduces)
-    prepared.reduction_register = static_cast<std::uint16_t>(physical[final_values[0]]);
-  else
-    for (int value : final_values)
-      prepared.store_registers.push_back(static_cast<std::uint16_t>(physical[value]));
-  return prepared;
+
+  const std::vector<plan::Instruction>& code_;
+  const ValueFlow& flow_;
+  const Fusion& fusion_;
+  std::vector<int> physical_;       ///< per value: its block register
+  std::vector<int> live_last_use_;  ///< per value: its last emitted reader
+  std::vector<std::uint16_t> free_registers_;
+  PreparedCode prepared_;
+};
+
+}  // namespace
+
+PreparedCode prepare_code(const plan::Stage& stage) {
+  const ValueFlow flow = trace_values(stage);
+  Fusion fusion;
+  fusion.fused.resize(stage.code.size());
+  fusion.absorbed.assign(stage.code.size(), false);
+  if (stage.kind == plan::Stage::Kind::Pair) {
+    fuse_field_operands(stage.code, flow, fusion);
+    fuse_pair_distances(stage.code, flow, fusion);
+  }
+  return RegisterAllocation(stage.code, flow, fusion).run();
 }
 
 }  // namespace seiche::exec

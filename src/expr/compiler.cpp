@@ -40,35 +40,70 @@ class ModelCompiler {
   std::optional<plan::Plan> run() {
     declare();
     if (diagnostics_.has_errors()) return std::nullopt;
-    // Phase 1-3 for everything first: every error of every expression is reported.
-    struct Equations {
-      std::vector<std::pair<const Equation*, Parsed>> list;
-    };
-    std::vector<Equations> initial_values(model_.particle_sets.size()), initial_groups(model_.initial_groups.size()),
-        groups(model_.groups.size());
+    Checked checked = check_model();  // the lowering binds previous(f) in the syntax trees
+    if (diagnostics_.has_errors()) return std::nullopt;
+    lower_initial_programs(checked);
+    region_tests(checked.regions);
+    StepFragments step = lower_step_programs(checked);
+    schedule_step_programs(step);
+    drop_unused_temporaries();
+    return std::move(plan_);
+  }
+
+ private:
+  using EquationList = std::vector<std::pair<const Equation*, Parsed>>;
+
+  /// Every expression of the model after phases 1-3 (lexing, parsing, semantic check).
+  struct Checked {
+    std::vector<EquationList> initial_values;  ///< per particle set
+    std::vector<EquationList> initial_groups, groups;
+    std::vector<Parsed> initial_untils, untils;  ///< per group (empty root: not iterated)
+    Parsed time_step;
+    std::vector<Parsed> columns;  ///< diagnostics columns
+    std::vector<Parsed> regions;  ///< per particle set: a Region shape's test
+  };
+
+  /// The per-step programs lowered, before dead-code elimination.
+  struct StepFragments {
+    std::vector<std::vector<Fragment>> groups, untils, columns;
+    std::vector<Fragment> time_step;
+    int time_step_slot = -1;
+    std::vector<int> column_slots;
+  };
+
+  /// Phases 1-3 for everything first, so that every error of every expression is reported.
+  Checked check_model() {
+    Checked c;
+    c.initial_values.resize(model_.particle_sets.size());
     for (std::size_t s = 0; s < model_.particle_sets.size(); ++s)
       for (const Equation& e : model_.particle_sets[s].initial_values)
-        initial_values[s].list.emplace_back(&e, check_equation(e));
-    std::vector<Parsed> initial_untils(model_.initial_groups.size());
+        c.initial_values[s].emplace_back(&e, check_equation(e));
+    c.initial_groups.resize(model_.initial_groups.size());
+    c.initial_untils.resize(model_.initial_groups.size());
     for (std::size_t g = 0; g < model_.initial_groups.size(); ++g)
-      check_group(model_.initial_groups[g], initial_groups[g].list, initial_untils[g]);
-    std::vector<Parsed> untils(model_.groups.size());
+      check_group(model_.initial_groups[g], c.initial_groups[g], c.initial_untils[g]);
+    c.groups.resize(model_.groups.size());
+    c.untils.resize(model_.groups.size());
     for (std::size_t g = 0; g < model_.groups.size(); ++g)
-      check_group(model_.groups[g], groups[g].list, untils[g]);
-    Parsed time_step;
-    if (!model_.integrator.time_step.text.empty()) time_step = check(model_.integrator.time_step, Context::Uniform, true);
-    std::vector<Parsed> columns;
-    for (const DiagnosticColumn& column : model_.diagnostics) columns.push_back(check(column.expression, Context::Uniform, true));
-    std::vector<Parsed> regions(model_.particle_sets.size());
+      check_group(model_.groups[g], c.groups[g], c.untils[g]);
+    if (!model_.integrator.time_step.text.empty())
+      c.time_step = check(model_.integrator.time_step, Context::Uniform, true);
+    for (const DiagnosticColumn& column : model_.diagnostics)
+      c.columns.push_back(check(column.expression, Context::Uniform, true));
+    c.regions.resize(model_.particle_sets.size());
     for (std::size_t s = 0; s < model_.particle_sets.size(); ++s)
       if (model_.particle_sets[s].shape.kind == Shape::Kind::Region)
-        regions[s] = check(model_.particle_sets[s].shape.region, Context::Pointwise, true);
-    if (diagnostics_.has_errors()) return std::nullopt;
+        c.regions[s] = check(model_.particle_sets[s].shape.region, Context::Pointwise, true);
+    return c;
+  }
 
-    // Phase 4: lowering. Initial programs are kept whole; per-step groups go through DCE.
+  /// Phase 4 for the initial programs (each set's initial values, then the initial groups): kept
+  /// whole, no dead-code elimination.
+  void lower_initial_programs(Checked& checked) {
     for (std::size_t s = 0; s < model_.particle_sets.size(); ++s) {
       std::vector<Fragment> fragments;
-      for (auto& [equation, parsed] : initial_values[s].list) lower_equation(*equation, parsed, static_cast<int>(s), fragments, nullptr);
+      for (const auto& [equation, parsed] : checked.initial_values[s])
+        lower_equation(*equation, parsed, static_cast<int>(s), fragments, nullptr);
       for (Fragment& f : fragments) f.always_live = true;
       plan::GroupPlan group;
       group.name = "initial values of '" + model_.particle_sets[s].name + "'";
@@ -77,41 +112,49 @@ class ModelCompiler {
       plan_.initial.push_back(std::move(group));
     }
     for (std::size_t g = 0; g < model_.initial_groups.size(); ++g) {
-      const EquationGroup& source = model_.initial_groups[g];
-      plan::GroupPlan group = start_group(source);
+      plan::GroupPlan group = start_group(model_.initial_groups[g]);
       std::vector<Fragment> fragments;
-      bind_previous(initial_groups[g].list, initial_untils[g], group, fragments);
-      for (auto& [equation, parsed] : initial_groups[g].list) lower_equation(*equation, parsed, group.set, fragments, &group);
+      bind_previous(checked.initial_groups[g], checked.initial_untils[g], group, fragments);
+      for (const auto& [equation, parsed] : checked.initial_groups[g])
+        lower_equation(*equation, parsed, group.set, fragments, &group);
       for (Fragment& f : fragments) f.always_live = true;
       group.body = schedule_all(fragments);
-      group.until = uniform_program(initial_untils[g], group.set, "until of " + group.name);
+      group.until = uniform_program(checked.initial_untils[g], group.set, "until of " + group.name);
       plan_.initial.push_back(std::move(group));
     }
-    region_tests(regions);
+  }
 
-    std::vector<std::vector<Fragment>> group_fragments(model_.groups.size());
+  /// Phase 4 for the programs of every step: the groups (their rates recorded in plan_.groups),
+  /// their convergence tests, the time step and the diagnostics columns.
+  StepFragments lower_step_programs(Checked& checked) {
+    StepFragments step;
+    step.groups.resize(model_.groups.size());
     for (std::size_t g = 0; g < model_.groups.size(); ++g) {
       plan::GroupPlan group = start_group(model_.groups[g]);
-      bind_previous(groups[g].list, untils[g], group, group_fragments[g]);
-      for (auto& [equation, parsed] : groups[g].list) lower_equation(*equation, parsed, group.set, group_fragments[g], &group);
+      bind_previous(checked.groups[g], checked.untils[g], group, step.groups[g]);
+      for (const auto& [equation, parsed] : checked.groups[g])
+        lower_equation(*equation, parsed, group.set, step.groups[g], &group);
       plan_.groups.push_back(std::move(group));
     }
-    // Programs always kept: they are roots of the dependence graph.
-    std::vector<std::vector<Fragment>> until_fragments(model_.groups.size());
+    step.untils.resize(model_.groups.size());
     for (std::size_t g = 0; g < model_.groups.size(); ++g)
-      if (untils[g].root) {
-        until_slots_.push_back({g, lowering_.uniform(*untils[g].root, plan_.groups[g].set, "until of " + plan_.groups[g].name, until_fragments[g])});
-      }
-    std::vector<Fragment> time_step_fragments;
-    int time_step_slot = -1;
-    if (time_step.root) time_step_slot = lowering_.uniform(*time_step.root, 0, "time step", time_step_fragments);
-    std::vector<std::vector<Fragment>> column_fragments(columns.size());
-    std::vector<int> column_slots;
-    for (std::size_t k = 0; k < columns.size(); ++k)
-      column_slots.push_back(lowering_.uniform(*columns[k].root, 0, model_.diagnostics[k].name, column_fragments[k]));
+      if (checked.untils[g].root)
+        until_slots_.push_back({g, lowering_.uniform(*checked.untils[g].root, plan_.groups[g].set,
+                                                     "until of " + plan_.groups[g].name,
+                                                     step.untils[g])});
+    if (checked.time_step.root)
+      step.time_step_slot = lowering_.uniform(*checked.time_step.root, 0, "time step", step.time_step);
+    step.columns.resize(checked.columns.size());
+    for (std::size_t k = 0; k < checked.columns.size(); ++k)
+      step.column_slots.push_back(lowering_.uniform(*checked.columns[k].root, 0,
+                                                    model_.diagnostics[k].name, step.columns[k]));
+    return step;
+  }
 
-    // Dead code: what the integrator, the step, the tests and the diagnostics need (core), and
-    // in addition what output needs.
+  /// Dead code: what the integrator, the step, the tests and the diagnostics need (core), and in
+  /// addition what output needs. Returns, per fragment of the step programs in the order
+  /// groups, time step, tests, columns: {core, needed with output}.
+  std::pair<std::vector<bool>, std::vector<bool>> live_step_fragments(StepFragments& step) {
     std::vector<const Fragment*> all;
     auto collect = [&all](std::vector<Fragment>& list) {
       for (Fragment& f : list) {
@@ -119,10 +162,10 @@ class ModelCompiler {
         all.push_back(&f);
       }
     };
-    for (auto& list : group_fragments) collect(list);  // first: `index` below walks these
-    collect(time_step_fragments);
-    for (auto& list : until_fragments) collect(list);
-    for (auto& list : column_fragments) collect(list);
+    for (auto& list : step.groups) collect(list);  // first: schedule_step_programs walks these
+    collect(step.time_step);
+    for (auto& list : step.untils) collect(list);
+    for (auto& list : step.columns) collect(list);
     std::set<int> core_roots{0};
     for (const plan::GroupPlan& group : plan_.groups)
       for (const auto& [field, rate] : group.rates) core_roots.insert(rate);
@@ -132,14 +175,18 @@ class ModelCompiler {
     std::set<int> output_roots = core_roots;
     for (std::size_t k = 0; k < plan_.fields.size(); ++k)
       if (plan_.fields[k].written_to_output) output_roots.insert(static_cast<int>(k));
-    const std::vector<bool> core = live_fragments(all, core_roots);
-    const std::vector<bool> with_output = live_fragments(all, output_roots);
+    return {live_fragments(all, core_roots), live_fragments(all, output_roots)};
+  }
 
+  /// The step programs scheduled into stages: each group's live fragments, the output-only ones,
+  /// the tests, the time step and the diagnostics columns; skipped equations are recorded.
+  void schedule_step_programs(StepFragments& step) {
+    const auto [core, with_output] = live_step_fragments(step);
     std::vector<const Fragment*> output_only;
     std::size_t index = 0;
-    for (std::size_t g = 0; g < group_fragments.size(); ++g) {
+    for (std::size_t g = 0; g < step.groups.size(); ++g) {
       std::vector<const Fragment*> kept;
-      for (Fragment& f : group_fragments[g]) {
+      for (Fragment& f : step.groups[g]) {
         if (core[index]) {
           kept.push_back(&f);
         } else if (with_output[index]) {
@@ -154,21 +201,18 @@ class ModelCompiler {
     }
     plan_.output_only = schedule(output_only);
     for (const auto& [g, slot] : until_slots_) {
-      plan_.groups[g].until = schedule_all(until_fragments[g]);
+      plan_.groups[g].until = schedule_all(step.untils[g]);
       plan_.groups[g].until.result_slot = slot;
     }
-    plan_.time_step = schedule_all(time_step_fragments);
-    plan_.time_step.result_slot = time_step_slot;
-    for (std::size_t k = 0; k < columns.size(); ++k) {
-      plan::Program program = schedule_all(column_fragments[k]);
-      program.result_slot = column_slots[k];
+    plan_.time_step = schedule_all(step.time_step);
+    plan_.time_step.result_slot = step.time_step_slot;
+    for (std::size_t k = 0; k < step.columns.size(); ++k) {
+      plan::Program program = schedule_all(step.columns[k]);
+      program.result_slot = step.column_slots[k];
       plan_.diagnostics.emplace_back(model_.diagnostics[k].name, std::move(program));
     }
-    drop_unused_temporaries();
-    return std::move(plan_);
   }
 
- private:
   void declare() {
     plan_.dimension = model_.dimension;
     plan_.scalars = {"t", "dt"};
@@ -282,7 +326,7 @@ class ModelCompiler {
   }
 
   /// A group's equations and <until>, each seeing the group's <let>s written before it.
-  void check_group(const EquationGroup& group, std::vector<std::pair<const Equation*, Parsed>>& equations,
+  void check_group(const EquationGroup& group, EquationList& equations,
                    Parsed& until) {
     set_of(group);
     symbols_.in_iterated_group = group.until.has_value();  // previous(f) is allowed
@@ -358,7 +402,7 @@ class ModelCompiler {
   }
 
   /// previous(f) in a group's equations and <until>: bound to copies, which `out` receives first.
-  void bind_previous(std::vector<std::pair<const Equation*, Parsed>>& equations, Parsed& until,
+  void bind_previous(EquationList& equations, Parsed& until,
                      const plan::GroupPlan& group, std::vector<Fragment>& out) {
     PreviousValues previous(lowering_, plan_);
     for (auto& [equation, parsed] : equations)
