@@ -3,6 +3,7 @@ add_library(seiche_app
   command_line.cpp
   progress.cpp
   commands.cpp
+  wait_policy.cpp
 )
 target_include_directories(seiche_app PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(seiche_app PUBLIC seiche_case seiche_expr seiche_exec seiche_time seiche_io

@@ -11,7 +11,8 @@ namespace seiche::app {
 namespace {
 
 const std::vector<std::string> kRunOptions = {"-o", "--output", "--set", "--threads", "--end-time",
-                                              "--max-steps", "--restart", "--quiet"};
+                                              "--max-steps", "--restart", "--quiet",
+                                              "--profile"};
 const std::vector<std::string> kCheckOptions = {"--set"};
 /// The most threads --threads accepts.
 constexpr std::int64_t kMaxThreads = 4096;
@@ -92,9 +93,9 @@ ParsedCommandLine parse_command_line(const std::vector<std::string>& arguments) 
     }
     if (std::find(allowed.begin(), allowed.end(), option) == allowed.end())
       return failure(unknown_option(option, allowed, first));
-    if (option == "--quiet") {
-      if (inline_value) return failure("'--quiet' takes no value");
-      line.quiet = true;
+    if (option == "--quiet" || option == "--profile") {
+      if (inline_value) return failure("'" + option + "' takes no value");
+      (option == "--quiet" ? line.quiet : line.profile) = true;
       continue;
     }
     std::string value;
@@ -156,9 +157,10 @@ options of 'run':
   --max-steps N          stop after N steps of this run
   --restart CHECKPOINT   continue from a checkpoint of the same case and --set values
   --quiet                no progress bar or per-frame lines (warnings and errors still show)
+  --profile              print where the run's time went (phases, kinds of work, iterations)
 
 exit codes: 0 success, 1 internal error, 2 invalid case or arguments, 3 numerical failure.
-See docs/cli.md.
+OMP_WAIT_POLICY: passive unless set (seiche re-executes itself with it). See docs/cli.md.
 )";
 }
 

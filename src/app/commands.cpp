@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "seiche/app/progress.hpp"
+#include "seiche/app/wait_policy.hpp"
 #include "seiche/case/case_reader.hpp"
 #include "seiche/expr/compiler.hpp"
 #include "seiche/time/simulation.hpp"
@@ -59,6 +60,13 @@ std::optional<CompiledCase> compile_case(const CommandLine& line) {
   return CompiledCase{std::move(*model), std::move(*plan), case_hash(hashed, overrides)};
 }
 
+/// The --profile table on stdout (run.log has it too).
+void print_profile(const CommandLine& line, const time::Simulation& simulation) {
+  if (!line.profile) return;
+  std::printf("\n%s", time::profile_table(simulation.profile()).c_str());
+  std::fflush(stdout);
+}
+
 int all_cores() { return std::max(1, omp_get_num_procs()); }
 
 }  // namespace
@@ -74,6 +82,11 @@ int check_command(const CommandLine& line) {
 }
 
 int run_command(const CommandLine& line, const std::string& invocation) {
+  if (line.profile && !exec::kProfilingCompiled) {
+    std::fprintf(stderr, "seiche: error: '--profile': this seiche was built without the profile "
+                         "hooks (cmake -DSEICHE_PROFILING=OFF); rebuild with ON to use it\n");
+    return kInvalidInput;
+  }
   std::optional<CompiledCase> compiled = compile_case(line);
   if (!compiled) return kInvalidInput;
   const int threads = line.threads > 0 ? line.threads : all_cores();
@@ -87,7 +100,9 @@ int run_command(const CommandLine& line, const std::string& invocation) {
   options.threads = threads;
   options.restart_file = line.restart;
   options.case_hash = compiled->hash;
-  options.log_header = {std::string("seiche ") + version(), "command: " + invocation};
+  options.profile = line.profile;
+  options.log_header = {std::string("seiche ") + version(), "command: " + invocation,
+                        wait_policy_note()};
   for (const auto& [name, value] : line.sets) options.log_header.push_back("--set " + name + "=" + value);
 
   DiagnosticSink diagnostics;
@@ -104,6 +119,7 @@ int run_command(const CommandLine& line, const std::string& invocation) {
   progress.finish();
   const std::string collection = simulation->output().collection_path();
   if (result.status == time::RunStatus::NumericalFailure) {
+    print_profile(line, *simulation);
     std::fprintf(stderr, "%s: error: %s\n", line.case_file.c_str(), result.message.c_str());
     if (result.last_checkpoint.empty()) {
       std::fprintf(stderr, "%s: note: no frame or checkpoint was written\n", line.case_file.c_str());
@@ -119,6 +135,7 @@ int run_command(const CommandLine& line, const std::string& invocation) {
     std::printf("%s at t = %.10g after %llu steps; ParaView files: %s\n",
                 time::describe(result.status), result.time,
                 static_cast<unsigned long long>(result.step), collection.c_str());
+  print_profile(line, *simulation);
   return kSuccess;
 }
 

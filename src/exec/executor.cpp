@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -53,6 +54,16 @@ std::vector<const plan::Program*> plan_programs(const plan::Plan& plan) {
   programs.push_back(&plan.output_only);
   for (const auto& [name, program] : plan.diagnostics) programs.push_back(&program);
   return programs;
+}
+
+exec::Work work_of(plan::Stage::Kind kind) {
+  switch (kind) {
+    case plan::Stage::Kind::Pair: return exec::Work::PairPass;
+    case plan::Stage::Kind::Pointwise: return exec::Work::Pointwise;
+    case plan::Stage::Kind::Reduction:
+    case plan::Stage::Kind::Scalar: return exec::Work::Reduction;
+  }
+  return exec::Work::Pointwise;
 }
 
 }  // namespace
@@ -127,9 +138,15 @@ void Executor::ensure_neighbours(int radius_field) {
   const bool same_radius = neighbours_radius_field_ == radius_field;
   if (neighbours_ == NeighbourState::Current && same_radius) return;
   const FieldId radius = store_field_[radius_field];
-  if (neighbours_ == NeighbourState::Stale && same_radius && refine_neighbours(radius)) {
+  bool refined = false;
+  if (neighbours_ == NeighbourState::Stale && same_radius) {
+    const exec::ScopedTally tally(profile_[exec::Work::NeighbourRefinement], timing_);
+    refined = refine_neighbours(radius);
+  }
+  if (refined) {
     ++neighbour_refinements_;
   } else {
+    const exec::ScopedTally tally(profile_[exec::Work::NeighbourBuild], timing_);
     build_neighbours(radius);
     ++neighbour_builds_;
   }
@@ -137,21 +154,30 @@ void Executor::ensure_neighbours(int radius_field) {
   neighbours_radius_field_ = radius_field;
 }
 
+void Executor::refresh_ghosts(const plan::Stage& stage) {
+  if (ghosts_ == nullptr || ghosts_->empty() || store_.ghost_count() == 0) return;
+  std::vector<FieldId> refresh;
+  for (const auto& [field, component] : stage.fields_read_at_j) {
+    (void)component;  // ghosts are refreshed whole fields (vectors reflect as a whole)
+    const FieldId id = store_field_.at(field);
+    if (std::find(refresh.begin(), refresh.end(), id) == refresh.end()) refresh.push_back(id);
+  }
+  if (refresh.empty()) return;
+  const exec::ScopedTally tally(profile_[exec::Work::GhostUpdate], timing_);
+  ghosts_->refresh(store_, refresh);
+}
+
 void Executor::run(const plan::Program& program) {
   for (const plan::Stage& stage : program.stages) {
     const NeighbourList* list = nullptr;
     if (stage.kind == plan::Stage::Kind::Pair) {
       ensure_neighbours(stage.radius_field);
-      if (ghosts_ != nullptr && !ghosts_->empty() && store_.ghost_count() > 0) {
-        std::vector<FieldId> refresh;
-        for (const auto& [field, component] : stage.fields_read_at_j) {
-          (void)component;  // ghosts are refreshed whole fields (vectors reflect as a whole)
-          const FieldId id = store_field_.at(field);
-          if (std::find(refresh.begin(), refresh.end(), id) == refresh.end()) refresh.push_back(id);
-        }
-        if (!refresh.empty()) ghosts_->refresh(store_, refresh);
-      }
+      refresh_ghosts(stage);
       list = &search_.list();
+      if constexpr (exec::kProfilingCompiled) {
+        profile_.pairs += list->pair_count();
+        profile_.rows += list->particle_count();
+      }
     }
     StageContext context{store_, list, store_field_, scalars_, threads_, &plan_.data_functions,
                          &data_failures_};
@@ -163,6 +189,7 @@ void Executor::run(const plan::Program& program) {
 }
 
 void Executor::run_stage(const plan::Stage& stage, StageContext& context) {
+  const exec::ScopedTally tally(profile_[work_of(stage.kind)], timing_);
   const auto kept = prepared_.find(&stage);
   if (kept == prepared_.end()) {  // not a stage of the plan: nothing to keep it for
     backend_->run(stage, context);
@@ -198,6 +225,37 @@ void Executor::throw_data_failure() {
 }
 
 int Executor::run_group(const plan::GroupPlan& group, bool& converged) {
+  const exec::ProfileClock::time_point start =
+      timing_ ? exec::ProfileClock::now() : exec::ProfileClock::time_point{};
+  const int iterations = iterate_group(group, converged);
+  const double seconds =
+      timing_ ? std::chrono::duration<double>(exec::ProfileClock::now() - start).count() : 0.0;
+  count_group_run(group, iterations, converged, seconds);
+  return iterations;
+}
+
+exec::GroupTally& Executor::group_tally(const plan::GroupPlan& group) {
+  for (std::size_t k = 0; k < profiled_groups_.size(); ++k)
+    if (profiled_groups_[k] == &group) return profile_.groups[k];
+  profiled_groups_.push_back(&group);  // in the order the groups first run
+  exec::GroupTally& tally = profile_.groups.emplace_back();
+  tally.name = group.name;
+  tally.max_iterations = group.until.empty() ? 1 : std::max(group.max_iterations, 1);
+  return tally;
+}
+
+void Executor::count_group_run(const plan::GroupPlan& group, int iterations, bool converged,
+                               double seconds) {
+  if constexpr (!exec::kProfilingCompiled) return;
+  exec::GroupTally& tally = group_tally(group);
+  ++tally.runs;
+  tally.iterations += static_cast<std::uint64_t>(iterations);
+  if (!converged) ++tally.capped;
+  tally.most_iterations = std::max(tally.most_iterations, iterations);
+  tally.seconds += seconds;
+}
+
+int Executor::iterate_group(const plan::GroupPlan& group, bool& converged) {
   converged = true;
   if (group.until.empty()) {
     run(group.body);
@@ -219,6 +277,7 @@ void Executor::set_threads(int threads) {
 }
 
 void Executor::reorder() {
+  const exec::ScopedTally tally(profile_[exec::Work::Sorting], timing_);
   int radius_field = neighbours_radius_field_;
   if (radius_field < 0) radius_field = first_radius_field();
   search_.sort(store_, radius_field >= 0 ? store_field_[radius_field] : -1);

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -251,6 +252,7 @@ void Simulation::note_capped_groups(RunObserver* observer) {
 }
 
 std::optional<double> Simulation::requested_step(std::string& problem) {
+  const exec::ScopedTally timer = time_phase(Phase::TimeStepControl);
   const double cap = model_.integrator.max_time_step;
   double requested = cap;
   if (plan_.time_step.result_slot >= 0) {
@@ -280,6 +282,7 @@ std::optional<NumericalFailure> Simulation::find_initial_failure() const {
 }
 
 void Simulation::write_frame(RunObserver* observer) {
+  const exec::ScopedTally timer = time_phase(Phase::Output);
   context_->set_time(time_, dt_);
   output_->write_frame(time_, step_, dt_, capped_iterations_, context_->confined_particles());
   const std::string file = output_->directory() + "/" +
@@ -290,6 +293,7 @@ void Simulation::write_frame(RunObserver* observer) {
 }
 
 std::string Simulation::write_checkpoint() {
+  const exec::ScopedTally timer = time_phase(Phase::Output);
   const io::RunClock clock{time_, dt_, step_, output_->frames_written()};
   const std::string path = output_->write_checkpoint(
       options_.case_hash, clock,
@@ -299,7 +303,35 @@ std::string Simulation::write_checkpoint() {
   return path;
 }
 
+void Simulation::start_profile() {
+  profile_ = RunProfile{};
+  profile_.timed = options_.profile && exec::kProfilingCompiled;
+  profile_.particles = store_->real_count();
+  profile_.threads = executor_->threads();
+  executor_->reset_profile();
+  executor_->set_timing(profile_.timed);
+  run_start_ = exec::ProfileClock::now();
+}
+
+void Simulation::finish_profile(std::uint64_t steps) {
+  profile_.wall_seconds =
+      std::chrono::duration<double>(exec::ProfileClock::now() - run_start_).count();
+  profile_.steps = steps;
+  profile_.work = executor_->profile();
+  executor_->set_timing(false);
+  log(profile_summary(profile_));
+  if (profile_.timed) log("profile:\n" + profile_table(profile_));
+}
+
 RunResult Simulation::run(RunObserver* observer) {
+  const std::uint64_t first_step = step_;
+  start_profile();
+  RunResult result = run_or_fail_in_output(observer);
+  finish_profile(step_ - first_step);
+  return result;
+}
+
+RunResult Simulation::run_or_fail_in_output(RunObserver* observer) {
   try {
     return run_steps(observer);
   } catch (const exec::DataFunctionFailure& failure) {
@@ -347,8 +379,14 @@ RunResult Simulation::run_steps(RunObserver* observer) {
       result.status = RunStatus::StoppedAtMaxSteps;
       break;
     }
-    if (options_.reorder_every > 0 && step_ % options_.reorder_every == 0) executor_->reorder();
-    io::fill_checkpoint(*store_, options_.case_hash, {time_, dt_, step_, 0}, last_good);
+    if (options_.reorder_every > 0 && step_ % options_.reorder_every == 0) {
+      const exec::ScopedTally timer = time_phase(Phase::Sorting);
+      executor_->reorder();
+    }
+    {
+      const exec::ScopedTally timer = time_phase(Phase::Checks);
+      io::fill_checkpoint(*store_, options_.case_hash, {time_, dt_, step_, 0}, last_good);
+    }
 
     context_->set_time(time_, dt_);
     std::string problem;
@@ -362,9 +400,13 @@ RunResult Simulation::run_steps(RunObserver* observer) {
         const LandedStep landed = land_step(time_, *requested, target);
         dt = landed.dt;
         state_changed = true;
-        integrator_->step(*context_, time_, dt);
+        {
+          const exec::ScopedTally timer = time_phase(Phase::Integrator);
+          integrator_->step(*context_, time_, dt);
+        }
         note_capped_groups(observer);
         new_time = landed.lands ? target : time_ + dt;
+        const exec::ScopedTally timer = time_phase(Phase::Checks, 0);
         failure = find_numerical_failure(*store_, state_fields_, model_.domain_lower,
                                          model_.domain_upper, limits_);
         if (failure) problem = describe(*failure, step_ + 1, new_time, model_.dimension);

@@ -8,3 +8,8 @@ add_dependencies(app_shipped_cases_smoke_test seiche)
 seiche_add_test(app_limit_run_test SOURCES limit_run_test.cpp ../errors/seiche_process.cpp
   LIBS seiche_swe_test_run)
 add_dependencies(app_limit_run_test seiche)
+# --profile and the OpenMP wait policy through the binary.
+seiche_add_test(app_profile_cli_test SOURCES profile_cli_test.cpp)
+add_dependencies(app_profile_cli_test seiche)
+seiche_add_test(app_wait_policy_test SOURCES wait_policy_test.cpp)
+add_dependencies(app_wait_policy_test seiche)

@@ -15,3 +15,4 @@ seiche_add_test(time_registered_kernel_test SOURCES registered_kernel_test.cpp
   LIBS seiche_time seiche_case)
 set_source_files_properties(registered_kernel_test.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
+seiche_add_test(time_run_profile_test SOURCES run_profile_test.cpp LIBS seiche_time seiche_case)

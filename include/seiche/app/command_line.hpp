@@ -4,7 +4,7 @@
 /// argument is an error message, never an exit from inside the parser.
 ///
 ///   seiche run CASE.xml [-o DIR] [--set NAME=VALUE]... [--threads N] [--end-time T]
-///              [--max-steps N] [--restart CHECKPOINT] [--quiet]
+///              [--max-steps N] [--restart CHECKPOINT] [--quiet] [--profile]
 ///   seiche check CASE.xml [--set NAME=VALUE]...
 ///   seiche --version | --help
 /// Options take their value as the next argument or after '=' (`--threads=2`).
@@ -28,6 +28,7 @@ struct CommandLine {
   std::optional<std::int64_t> max_steps;
   std::string restart;
   bool quiet = false;
+  bool profile = false;  ///< --profile: print the run's profile table at the end
 };
 
 struct ParsedCommandLine {

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "seiche/exec/data_failure.hpp"
+#include "seiche/exec/work_profile.hpp"
 #include "seiche/expr/plan.hpp"
 #include "seiche/particles/boundary.hpp"
 #include "seiche/particles/neighbour_search.hpp"
@@ -124,6 +125,17 @@ class Executor {
   /// Threads for the following stages and neighbour builds (<= 0: OpenMP's default).
   void set_threads(int threads);
 
+  /// The work done since the last reset_profile (work_profile.hpp): counts always, wall times
+  /// while timing is on.
+  const exec::WorkProfile& profile() const { return profile_; }
+  void reset_profile() {
+    profile_ = {};
+    profiled_groups_.clear();
+  }
+  /// Times every stage, neighbour update, ghost update, sort and group run from now on.
+  void set_timing(bool on) { timing_ = on && exec::kProfilingCompiled; }
+  bool timing() const { return timing_; }
+
  private:
   /// Brings ghosts and neighbour lists up to date for `radius_field` (a plan field): nothing
   /// when current, a refinement when stale and the candidates are still valid, else a build.
@@ -138,6 +150,15 @@ class Executor {
   void run_stage(const plan::Stage& stage, StageContext& context);
   /// The radius field of the first pair stage of the plan's groups (for sorting), or -1.
   int first_radius_field() const;
+  /// run_group without the profile's bookkeeping.
+  int iterate_group(const plan::GroupPlan& group, bool& converged);
+  /// Updates the ghosts' copies of the fields `stage` reads at j.
+  void refresh_ghosts(const plan::Stage& stage);
+  /// The tally of `group` in profile_ (added at its first run).
+  exec::GroupTally& group_tally(const plan::GroupPlan& group);
+  /// Records one run of `group` that took `iterations` and `seconds` (0 while not timing).
+  void count_group_run(const plan::GroupPlan& group, int iterations, bool converged,
+                       double seconds);
 
   const plan::Plan& plan_;
   ParticleStore& store_;
@@ -162,6 +183,9 @@ class Executor {
   bool skin_in_use_ = false;  ///< the last build made candidates
   std::uint64_t neighbour_builds_ = 0, neighbour_refinements_ = 0;
   bool print_neighbour_stats_ = false;
+  exec::WorkProfile profile_;
+  std::vector<const plan::GroupPlan*> profiled_groups_;  ///< profile_.groups[k] is of this group
+  bool timing_ = false;
   int threads_;
 };
 

@@ -33,6 +33,7 @@
 #include "seiche/time/integrator.hpp"
 #include "seiche/time/output_schedule.hpp"
 #include "seiche/time/run_output.hpp"
+#include "seiche/time/run_profile.hpp"
 
 namespace seiche::time {
 
@@ -45,6 +46,8 @@ struct RunOptions {
   std::string case_hash;         ///< of the case text and --set values (case_hash)
   std::vector<std::string> log_header;  ///< lines run.log starts with (version, command line...)
   int reorder_every = 20;        ///< sort particles by cell every this many steps (0: never)
+  /// --profile: time the phases and kinds of work (run_profile.hpp); run.log gets the table.
+  bool profile = false;
 };
 
 enum class RunStatus {
@@ -100,11 +103,17 @@ class Simulation {
   FieldId field(const std::string& name) const;
   const RunOutput& output() const { return *output_; }
   std::uint64_t capped_iterations() const { return capped_iterations_; }
+  /// The last run's profile (run_profile.hpp): wall time, steps and counts always, the times of
+  /// phases and work with RunOptions::profile.
+  const RunProfile& profile() const { return profile_; }
 
  private:
   Simulation(Model model, plan::Plan plan, const RunOptions& options);
   bool set_up(DiagnosticSink& diagnostics);
-  /// run() without the catch of a data function's failure in the output-only fields.
+  /// run() without its profile.
+  RunResult run_or_fail_in_output(RunObserver* observer);
+  /// run_or_fail_in_output without the catch of a data function's failure in the output-only
+  /// fields.
   RunResult run_steps(RunObserver* observer);
   /// The initial values and <initialise> groups; false (with an error) when a data function
   /// has no value at a particle.
@@ -117,6 +126,14 @@ class Simulation {
   std::string write_checkpoint();
   void log(const std::string& text);
   void note_capped_groups(RunObserver* observer);
+  /// The tally of `phase`, timed with --profile; `calls` 0 for the second part of one call.
+  exec::ScopedTally time_phase(Phase phase, std::uint64_t calls = 1) {
+    return exec::ScopedTally(profile_[phase], profile_.timed, calls);
+  }
+  /// Starts the run's clock and the executor's profile.
+  void start_profile();
+  /// Stops the clock, takes the executor's profile and logs the summary (and the table).
+  void finish_profile(std::uint64_t steps);
 
   Model model_;
   plan::Plan plan_;
@@ -136,6 +153,8 @@ class Simulation {
   std::uint64_t step_ = 0;
   std::uint64_t capped_iterations_ = 0;
   std::uint64_t capped_warnings_logged_ = 0;
+  RunProfile profile_;
+  exec::ProfileClock::time_point run_start_{};
 };
 
 /// \brief "finished at the end time", "stopped by --max-steps", ... for messages and the log.
