@@ -75,7 +75,8 @@ struct WorkProfile {
 /// `timing` the wall time from construction to destruction.
 class ScopedTally {
  public:
-  ScopedTally(Tally& tally, bool timing, std::uint64_t calls = 1) {
+  ScopedTally([[maybe_unused]] Tally& tally, [[maybe_unused]] bool timing,
+              [[maybe_unused]] std::uint64_t calls = 1) {
     if constexpr (kProfilingCompiled) {
       tally.calls += calls;
       if (timing) {
