@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "reference/lake_files.hpp"
 
 namespace seiche::reference {
 namespace {
@@ -26,6 +29,24 @@ test_support::RegularGrid lake_grid_for(const LakeSetup& setup) {
   return {0.0, 0.0, kSquareSide / n, n, n};
 }
 
+/// The wet mask and bed of the lake: from the files, or the analytic lake's cell centres.
+LakeMap lake_map(const LakeSetup& setup) {
+  if (setup.bed == LakeBed::Files)
+    return lake_map_from_files(setup.raster_file, setup.shoreline_file, setup.spacing);
+  LakeMap map;
+  map.grid = lake_grid_for(setup);
+  map.wet.assign(map.grid.size(), 0);
+  map.z.assign(map.grid.size(), 0.0);
+  for (int j = 0; j < map.grid.ny; ++j)
+    for (int i = 0; i < map.grid.nx; ++i) {
+      const double x = map.grid.centre_x(i), y = map.grid.centre_y(j);
+      const std::size_t c = map.grid.index(i, j);
+      map.wet[c] = inside_lake(setup, x, y) ? 1 : 0;
+      map.z[c] = map.wet[c] ? lake_bed_elevation(setup, x, y) : 0.0;
+    }
+  return map;
+}
+
 /// Upwind difference of `field` along one axis at a face: the backward difference where the
 /// carrying velocity is positive, the forward one where it is negative (zero across a wall).
 double upwind_derivative(double carrier, double backward, double forward) {
@@ -43,6 +64,8 @@ bool parse_lake_bed(const std::string& name, LakeBed& bed) {
     bed = LakeBed::Double;
   else if (name == "ellipse")
     bed = LakeBed::Ellipse;
+  else if (name == "files")
+    bed = LakeBed::Files;
   else
     return false;
   return true;
@@ -64,27 +87,23 @@ double lake_bed_elevation(const LakeSetup& setup, double x, double y) {
       return -2.0 + 1.5 * std::abs(x - 1000.0) / 1000.0;
     case LakeBed::Ellipse:
       return 2e-6 * (x * x + 0.25 * y * y) - 2.0;
+    case LakeBed::Files:
+      break;
   }
-  return 0.0;
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 LakeFields run_lake(const LakeSetup& setup) {
   LakeFields out;
-  out.grid = lake_grid_for(setup);
+  LakeMap map = lake_map(setup);
+  out.grid = map.grid;
+  out.wet = std::move(map.wet);
+  out.z = std::move(map.z);
   const auto& grid = out.grid;
   const int nx = grid.nx, ny = grid.ny;
   const double dx = grid.spacing, g = setup.gravity, n2 = setup.manning * setup.manning;
   const std::size_t cells = grid.size();
-  out.wet.assign(cells, 0);
-  out.z.assign(cells, 0.0);
   out.eta.assign(cells, 0.0);
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const double x = grid.centre_x(i), y = grid.centre_y(j);
-      const std::size_t c = grid.index(i, j);
-      out.wet[c] = inside_lake(setup, x, y) ? 1 : 0;
-      out.z[c] = out.wet[c] ? lake_bed_elevation(setup, x, y) : 0.0;
-    }
   auto wet = [&](int i, int j) {
     return i >= 0 && j >= 0 && i < nx && j < ny && out.wet[grid.index(i, j)];
   };

@@ -16,9 +16,10 @@
 
 namespace seiche::reference {
 
-enum class LakeBed { Flat, Slope, Double, Ellipse };
+/// The shipped analytic lakes, or Files: a shoreline and a bed raster (reference/lake_files.hpp).
+enum class LakeBed { Flat, Slope, Double, Ellipse, Files };
 
-/// \brief Parses "flat", "slope", "double" or "ellipse"; false when the name is none of them.
+/// \brief Parses "flat", "slope", "double", "ellipse" or "files"; false for any other name.
 bool parse_lake_bed(const std::string& name, LakeBed& bed);
 
 struct LakeSetup {
@@ -33,13 +34,15 @@ struct LakeSetup {
   double gravity = 9.81;
   double cfl = 0.9;       ///< dt = cfl dx / (sqrt(2) max(c + |v|)): below the C-grid limit
   bool advection = true;  ///< include v . grad(v) (first-order upwind)
+  std::string raster_file;     ///< LakeBed::Files: the bed elevation z (band 1), positive up
+  std::string shoreline_file;  ///< LakeBed::Files: one polygon, its interior rings the islands
 };
 
 /// \brief Wind coefficient k_v of docs/numerics.md (Dean & Dalrymple): 1.2e-6 below 5.6 m/s, else
 /// 1.2e-6 + 2.25e-6 (1 - 5.6/|w|)^2.
 double wind_coefficient(double wind_speed);
 
-/// \brief The bed elevation z(x, y) of the shipped lakes (product.md).
+/// \brief The bed elevation z(x, y) of the shipped analytic lakes (product.md); NaN for Files.
 double lake_bed_elevation(const LakeSetup& setup, double x, double y);
 
 /// \brief Cell-centred final fields; velocities are the means of the two faces of each cell.
@@ -53,7 +56,8 @@ struct LakeFields {
   double final_volume = 0.0;
 };
 
-/// \brief Still water (eta = 0) at t = 0, run to setup.end_time.
+/// \brief Still water (eta = 0) at t = 0, run to setup.end_time. For LakeBed::Files the lake is
+/// read from the files (lake_map_from_files; throws std::runtime_error naming a bad file).
 LakeFields run_lake(const LakeSetup& setup);
 
 }  // namespace seiche::reference

@@ -1,10 +1,12 @@
 // lake_grid: the independent C-grid reference for the shipped lakes (docs/reference-solvers.md).
 //   lake_grid --bed flat|slope|double|ellipse [--wx -10 --wy 10 --depth 2 --ramp 10800
 //             --t-end 90000 --dx 25 --manning 0.02 --cfl 0.9 --advection 1] --out DIR
-// writes DIR/fields.csv (x,y,z,b,eta,vx,vy per wet cell) and DIR/summary.csv.
+//   lake_grid --bed files --raster BED.tif --shoreline SHORE.geojson [the options above]
+// writes DIR/fields.csv (x,y,z,b,eta,vx,vy,psi per wet cell) and DIR/summary.csv.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 #include "reference/lake_grid.hpp"
@@ -24,7 +26,8 @@ int main(int argc, char** argv) {
     try {
       if (name == "--bed") {
         if (!parse_lake_bed(value, setup.bed)) {
-          std::fprintf(stderr, "lake_grid: unknown bed '%s' (flat, slope, double or ellipse)\n",
+          std::fprintf(stderr,
+                       "lake_grid: unknown bed '%s' (flat, slope, double, ellipse or files)\n",
                        value.c_str());
           return 2;
         }
@@ -46,6 +49,10 @@ int main(int argc, char** argv) {
         setup.cfl = std::stod(value);
       else if (name == "--advection")
         setup.advection = std::stoi(value) != 0;
+      else if (name == "--raster")
+        setup.raster_file = value;
+      else if (name == "--shoreline")
+        setup.shoreline_file = value;
       else if (name == "--out")
         out_dir = value;
       else {
@@ -57,7 +64,17 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  const LakeFields fields = run_lake(setup);
+  if (setup.bed == LakeBed::Files && (setup.raster_file.empty() || setup.shoreline_file.empty())) {
+    std::fprintf(stderr, "lake_grid: --bed files needs --raster FILE and --shoreline FILE\n");
+    return 2;
+  }
+  LakeFields fields;
+  try {
+    fields = run_lake(setup);
+  } catch (const std::runtime_error& error) {
+    std::fprintf(stderr, "lake_grid: %s\n", error.what());
+    return 2;
+  }
   const LakeSummary summary = summarise_lake(setup, fields);
   std::printf("t = %.0f s, %ld steps, %d x %d cells of %.4g m\n", fields.time, fields.steps,
               fields.grid.nx, fields.grid.ny, fields.grid.spacing);
@@ -69,6 +86,9 @@ int main(int argc, char** argv) {
       " )\nsurface slope (%.4g, %.4g), |slope| %.4g, eta range %.4g m, chord setup %.4g m\n",
       summary.slope_x, summary.slope_y, std::hypot(summary.slope_x, summary.slope_y),
       summary.eta_range, summary.chord_setup);
+  for (const auto& island : summary.islands)
+    std::printf("island at (%.0f, %.0f): psi %.4g m^3/s (%d cuts, spread %.3g)\n", island.x,
+                island.y, island.psi, island.cuts, island.spread);
   std::printf("volume change %.3g m^3 of %.6g m^3\n", fields.final_volume - fields.initial_volume,
               fields.initial_volume);
   if (out_dir.empty()) return 0;
@@ -78,29 +98,31 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "lake_grid: cannot write %s/fields.csv\n", out_dir.c_str());
     return 1;
   }
-  std::fprintf(file, "x,y,z,b,eta,vx,vy\n");
+  std::fprintf(file, "x,y,z,b,eta,vx,vy,psi\n");
   const auto& grid = fields.grid;
   for (int j = 0; j < grid.ny; ++j)
     for (int i = 0; i < grid.nx; ++i) {
       const std::size_t c = grid.index(i, j);
       if (!fields.wet[c]) continue;
-      std::fprintf(file, "%.8g,%.8g,%.10g,%.10g,%.10g,%.10g,%.10g\n", grid.centre_x(i),
+      std::fprintf(file, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", grid.centre_x(i),
                    grid.centre_y(j), fields.z[c], fields.b[c], fields.eta[c], fields.vx[c],
-                   fields.vy[c]);
+                   fields.vy[c], summary.psi[c]);
     }
   std::fclose(file);
   file = std::fopen((out_dir + "/summary.csv").c_str(), "w");
   if (!file) return 1;
   std::fprintf(file,
                "t,dx,max_speed,psi_min,psi_max,gyres,gyres_ccw,gyres_cw,slope_x,slope_y,"
-               "slope,eta_range,chord_setup,volume_change\n");
+               "slope,eta_range,chord_setup,volume_change,islands,island_psi\n");
   int ccw = 0;
   for (const auto& gyre : summary.gyres) ccw += gyre.sign > 0;
-  std::fprintf(file, "%.10g,%.6g,%.8g,%.8g,%.8g,%zu,%d,%zu,%.8g,%.8g,%.8g,%.8g,%.8g,%.4g\n",
+  // island_psi: the first island's (lake_grid prints every island's).
+  std::fprintf(file, "%.10g,%.6g,%.8g,%.8g,%.8g,%zu,%d,%zu,%.8g,%.8g,%.8g,%.8g,%.8g,%.4g,%zu,%.8g\n",
                fields.time, grid.spacing, summary.max_speed, summary.psi_min, summary.psi_max,
                summary.gyres.size(), ccw, summary.gyres.size() - ccw, summary.slope_x,
                summary.slope_y, std::hypot(summary.slope_x, summary.slope_y), summary.eta_range,
-               summary.chord_setup, fields.final_volume - fields.initial_volume);
+               summary.chord_setup, fields.final_volume - fields.initial_volume,
+               summary.islands.size(), summary.islands.empty() ? 0.0 : summary.islands[0].psi);
   std::fclose(file);
   return 0;
 }

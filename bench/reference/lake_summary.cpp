@@ -33,6 +33,8 @@ LakeSummary summarise_lake(const LakeSetup& setup, const LakeFields& fields) {
     summary.psi_min = std::min(summary.psi_min, psi.values[c]);
   }
   summary.gyres = test_support::find_gyres(psi);
+  summary.islands = psi.islands;
+  summary.psi = psi.values;
   const auto plane = test_support::fit_plane(x, y, eta);
   summary.slope_x = plane.slope[0];
   summary.slope_y = plane.slope[1];
@@ -42,7 +44,18 @@ LakeSummary summarise_lake(const LakeSetup& setup, const LakeFields& fields) {
   if (wind > 0.0) {
     const double ux = setup.wind_x / wind, uy = setup.wind_y / wind;
     double half_length;
-    if (setup.bed == LakeBed::Ellipse) {
+    if (setup.bed == LakeBed::Files) {
+      // A lake from files: its extent along the wind, over the wet cells' faces.
+      double low = 1e300, high = -1e300;
+      for (int j = 0; j < grid.ny; ++j)
+        for (int i = 0; i < grid.nx; ++i) {
+          if (!fields.wet[grid.index(i, j)]) continue;
+          const double along = grid.centre_x(i) * ux + grid.centre_y(j) * uy;
+          low = std::min(low, along);
+          high = std::max(high, along);
+        }
+      half_length = 0.5 * (high - low + grid.spacing);
+    } else if (setup.bed == LakeBed::Ellipse) {
       half_length = 1.0 / std::sqrt(ux * ux / (700.0 * 700.0) + uy * uy / (1250.0 * 1250.0));
     } else {
       half_length = 1000.0 / std::max(std::abs(ux), std::abs(uy));

@@ -96,25 +96,33 @@ GridScalarField stream_function(const GridVectorField& transport) {
   if (transport.wet.size() != grid.size() || transport.x.size() != grid.size() ||
       transport.y.size() != grid.size())
     throw std::invalid_argument("stream_function: field sizes do not match the grid");
-  GridScalarField psi{grid, transport.wet, std::vector<double>(grid.size(), 0.0)};
+  GridScalarField psi{grid, transport.wet, std::vector<double>(grid.size(), 0.0),
+                      find_islands(transport)};
+  // psi on each dry cell's faces: 0 on the outer land, the island's value around an island.
+  std::vector<double> shore_value(grid.size(), 0.0);
+  for (const Island& island : psi.islands)
+    for (std::size_t c : island.cells) shore_value[c] = island.psi;
   // Right-hand side: -dx * sum over faces of g . n_out with g = (-q_y, q_x), the face value being
-  // the mean of the two cells (the wet cell's own value on a shore face).
+  // the mean of the two cells (the wet cell's own value on a shore face), plus 2 psi_shore for
+  // each shore face (the Dirichlet value half a cell away, as in apply_operator).
   std::vector<double> rhs(grid.size(), 0.0);
   for (int j = 0; j < grid.ny; ++j)
     for (int i = 0; i < grid.nx; ++i) {
       const std::size_t c = grid.index(i, j);
       if (!transport.wet[c]) continue;
-      double outflow = 0.0;
+      double outflow = 0.0, dirichlet = 0.0;
       for (const auto& face : kFaces) {
         const int ni = i + face.di, nj = j + face.dj;
         const bool neighbour_wet =
             ni >= 0 && nj >= 0 && ni < grid.nx && nj < grid.ny && transport.wet[grid.index(ni, nj)];
         const std::size_t n = neighbour_wet ? grid.index(ni, nj) : c;
+        const bool on_grid = ni >= 0 && nj >= 0 && ni < grid.nx && nj < grid.ny;
+        if (!neighbour_wet && on_grid) dirichlet += 2.0 * shore_value[grid.index(ni, nj)];
         const double gx = -0.5 * (transport.y[c] + transport.y[n]);
         const double gy = 0.5 * (transport.x[c] + transport.x[n]);
         outflow += gx * face.di + gy * face.dj;
       }
-      rhs[c] = -grid.spacing * outflow;
+      rhs[c] = -grid.spacing * outflow + dirichlet;
     }
   // Conjugate gradients (the operator is SPD on the wet cells; dry rows are zero in and out).
   std::vector<double>& solution = psi.values;

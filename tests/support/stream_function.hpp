@@ -2,15 +2,23 @@
 /// \brief The stream function of a depth-integrated 2D flow q = b v and the gyres it shows.
 ///
 /// Sign convention: q_x = d(psi)/dy, q_y = -d(psi)/dx, so psi > 0 inside a counter-clockwise gyre
-/// (positive vorticity) and psi < 0 inside a clockwise one; psi = 0 on the shore of a closed basin.
-/// Then grad(psi) = (-q_y, q_x) and laplace(psi) = -(d q_y/dx - d q_x/dy) = -curl(q).
+/// (positive vorticity) and psi < 0 inside a clockwise one; psi = 0 on the outer shore of a closed
+/// basin. Then grad(psi) = (-q_y, q_x) and laplace(psi) = -(d q_y/dx - d q_x/dy) = -curl(q).
+///
+/// Islands: on an island's shore psi is a constant, the net transport between the outer shore and
+/// the island: psi(island) - psi(shore) = integral of grad(psi) . dl = integral of
+/// (q_x dy - q_y dx) along any path from the shore to the island (Batchelor 1967, sec. 2.2; for a
+/// steady, divergence-free transport every path gives the same value). `find_islands` takes it
+/// along straight cuts of wet cells, one in every row and every column that crosses the island,
+/// from the island's last cell to the outer shore, and averages them.
 ///
 /// Pipeline: particles -> regular grid by Shepard interpolation with the Wendland C2 weight
 /// (`interpolate_to_grid`), or a grid solver's own cell-centred field; then `stream_function`
 /// solves the finite-volume Poisson problem whose fluxes are the face averages of (-q_y, q_x), i.e.
-/// the least-squares fit of grad(psi) to the rotated transport, with psi = 0 on the shore (the
-/// faces between wet and dry cells, and the grid's outer edge); `find_gyres` counts the
-/// sign-definite regions where |psi| exceeds a fraction of its maximum.
+/// the least-squares fit of grad(psi) to the rotated transport, with psi = 0 on the outer shore (the
+/// faces between wet cells and the land that reaches the grid's edge, and the grid's edge itself)
+/// and psi = the island's value on each island's faces; `find_gyres` counts the sign-definite
+/// regions where |psi| exceeds a fraction of its maximum.
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -43,12 +51,30 @@ struct GridVectorField {
   std::vector<double> y;
 };
 
-/// \brief A scalar field on the cells of a grid with a wet mask.
+/// \brief An island: a connected region of dry cells (8-neighbour: two dry cells that share a
+/// corner leave no face for water between them) that does not reach the grid's edge.
+struct Island {
+  std::vector<std::size_t> cells;
+  double x = 0.0, y = 0.0;  ///< centroid of its cells
+  double psi = 0.0;    ///< psi on its shore: the mean net transport over the cuts, m^3/s
+  double spread = 0.0; ///< largest minus smallest cut (0 for a steady, divergence-free transport)
+  int cuts = 0;        ///< the straight cuts that reach the outer shore
+};
+
+/// \brief A scalar field on the cells of a grid with a wet mask (and, for psi, the islands).
 struct GridScalarField {
   RegularGrid grid;
   std::vector<std::uint8_t> wet;
   std::vector<double> values;
+  std::vector<Island> islands;
 };
+
+/// \brief The islands of the wet mask of `transport`, each with its psi: along every row and
+/// every column that crosses the island, the cut of wet cells from the island's last cell
+/// outwards (east, west, north and south) that ends on the outer land or the grid's edge gives
+/// psi(island) = -dx sum over its cells of (-q_y, q_x) . d, d the cut's direction; a cut that
+/// ends on another island is not used. An island with no such cut keeps psi = 0.
+std::vector<Island> find_islands(const GridVectorField& transport);
 
 /// \brief Shepard interpolation of particle vectors onto the grid's cell centres:
 /// q(c) = sum_j W(|c - r_j|, R) q_j / sum_j W(|c - r_j|, R), W the Wendland C2 shape
@@ -61,7 +87,8 @@ GridVectorField interpolate_to_grid(std::span<const double> x, std::span<const d
                                     const std::function<bool(double, double)>& inside = {});
 
 /// \brief psi of the transport field (see the file comment); solved by conjugate gradients to a
-/// relative residual of 1e-12. Dry cells get psi = 0.
+/// relative residual of 1e-12, with the islands of `find_islands` as the boundary values on
+/// their shores. Dry cells get psi = 0; the islands are returned with the field.
 GridScalarField stream_function(const GridVectorField& transport);
 
 /// \brief One gyre: a connected (4-neighbour) region of wet cells where sign * psi exceeds the

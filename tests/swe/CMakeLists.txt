@@ -31,6 +31,14 @@ if(SEICHE_BUILD_BENCH)
     LIBS seiche_swe_test_run seiche_test_support seiche_reference_lake
     LABELS long)
   add_dependencies(swe_lake_gyres_test seiche)
+
+  # lake_island from its GIS files, against the grid reference on the same files.
+  seiche_add_test(swe_lake_island_test
+    SOURCES lake_island_test.cpp lake_measures.cpp
+    LIBS seiche_swe_test_run seiche_test_support seiche_reference_lake seiche_gis
+    LABELS long)
+  target_compile_definitions(swe_lake_island_test PRIVATE SEICHE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(swe_lake_island_test seiche)
 else()
   message(STATUS "tests/swe: the dam-break and lake-gyre tests need bench/reference (SEICHE_BUILD_BENCH=ON)")
 endif()

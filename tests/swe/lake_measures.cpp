@@ -33,6 +33,26 @@ LakeShape elliptic_lake(double a, double c) {
   return shape;
 }
 
+LakeShape polygon_lake(const test_support::PolygonRing& outer,
+                       const std::vector<test_support::PolygonRing>& islands) {
+  LakeShape shape;
+  shape.lower_x = shape.upper_x = outer.at(0)[0];
+  shape.lower_y = shape.upper_y = outer.at(0)[1];
+  for (const auto& p : outer) {
+    shape.lower_x = std::min(shape.lower_x, p[0]);
+    shape.upper_x = std::max(shape.upper_x, p[0]);
+    shape.lower_y = std::min(shape.lower_y, p[1]);
+    shape.upper_y = std::max(shape.upper_y, p[1]);
+  }
+  shape.inside = [outer, islands](double x, double y) {
+    return test_support::inside_rings(outer, islands, x, y);
+  };
+  shape.shore_distance = [outer, islands](double x, double y) {
+    return test_support::signed_shore_distance(outer, islands, x, y);
+  };
+  return shape;
+}
+
 void stream_function_figures(const test_support::GridVectorField& transport, double significance,
                              LakeFigures& figures) {
   const test_support::GridScalarField psi = test_support::stream_function(transport);
@@ -44,6 +64,8 @@ void stream_function_figures(const test_support::GridVectorField& transport, dou
     figures.psi_min = std::min(figures.psi_min, psi.values[k]);
   }
   figures.gyres = test_support::find_gyres(psi, significance);
+  figures.islands = psi.islands;
+  figures.psi = psi;
 }
 
 LakeFigures measure_lake(const Frame& frame, const LakeShape& shape, double plane_margin,

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "support/plane_fit.hpp"
+#include "support/rings.hpp"
 #include "support/stream_function.hpp"
 #include "swe_run.hpp"
 
@@ -21,6 +22,8 @@ struct LakeFigures {
   double psi_max = 0.0;  ///< m^3/s, > 0 counter-clockwise
   double psi_min = 0.0;
   std::vector<test_support::Gyre> gyres;
+  std::vector<test_support::Island> islands;  ///< with psi on each island's shore
+  test_support::GridScalarField psi;          ///< the stream function on its grid
 };
 
 /// \brief Where the lake is, for the stream-function grid and the plane fit.
@@ -33,6 +36,10 @@ struct LakeShape {
 
 LakeShape square_lake(double side);
 LakeShape elliptic_lake(double semi_axis_x, double semi_axis_y);
+/// A lake given by a shoreline's rings (tests/support/rings.hpp): its bounding box is the outer
+/// ring's, so the stream-function grid is the grid reference's (bench/reference/lake_files.hpp).
+LakeShape polygon_lake(const test_support::PolygonRing& outer,
+                       const std::vector<test_support::PolygonRing>& islands);
 
 /// \brief Measures a frame: the plane is fitted to the particles at least `plane_margin` from
 /// the shore; psi is computed on a grid of `grid_spacing` with Shepard interpolation of radius

@@ -1,0 +1,147 @@
+// Acceptance of xml_cases/lake_island.xml (issue 15): a lake with an island from GIS files (the
+// shoreline data/lake_island_shore.geojson with the island as its interior ring, the bed raster
+// data/lake_island_bed.tif), 25 h at the case's default dx = 25 m:
+// - at rest (no wind, --set wx=0 wy=0) on the raster bed: max speed below 1e-3 m/s and the
+//   surface within 1 mm (max |eta|) at every output time;
+// - under the default wind, against the independent C-grid solver of bench/reference run here on
+//   the same two files (lake_grid's LakeBed::Files, 25 m cells): max speed, the stream
+//   function's extrema and the island's value (the net transport between the shore and the
+//   island) within 15 %, the same number of gyres; no particle needed the wall confinement
+//   (diagnostics.csv's confined_particles stays 0).
+// The stream function of both comes from tests/support/stream_function.hpp on the same 25 m grid
+// and wet mask (the shoreline's rings), the particles' b v by Shepard interpolation. Each run's
+// folder gets psi.csv (x, y, psi per wet cell) for scripts/validation/plot_lake_island.py.
+// Label long: each run takes minutes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "lake_measures.hpp"
+#include "reference/lake_grid.hpp"
+#include "seiche/gis/shoreline.hpp"
+#include "swe_run.hpp"
+
+namespace {
+
+using namespace seiche;
+
+const std::string kData = std::string(SEICHE_SOURCE_DIR) + "/xml_cases/data/";
+const std::string kShoreline = kData + "lake_island_shore.geojson";
+const std::string kRaster = kData + "lake_island_bed.tif";
+constexpr double kParticleSpacing = 25.0;
+constexpr double kGridSpacing = 25.0;
+
+swe_test::LakeShape lake_shape() {
+  const gis::Shoreline shore = gis::read_shoreline(kShoreline, gis::FeatureChoice{}, "");
+  std::vector<test_support::PolygonRing> islands;
+  for (const auto& hole : shore.holes) islands.emplace_back(hole.begin(), hole.end());
+  return swe_test::polygon_lake({shore.outer.begin(), shore.outer.end()}, islands);
+}
+
+void write_psi(const test_support::GridScalarField& psi, const std::string& path) {
+  FILE* file = std::fopen(path.c_str(), "w");
+  ASSERT_NE(file, nullptr) << path;
+  std::fprintf(file, "x,y,psi\n");
+  for (int j = 0; j < psi.grid.ny; ++j)
+    for (int i = 0; i < psi.grid.nx; ++i)
+      if (psi.wet[psi.grid.index(i, j)])
+        std::fprintf(file, "%.10g,%.10g,%.10g\n", psi.grid.centre_x(i), psi.grid.centre_y(j),
+                     psi.values[psi.grid.index(i, j)]);
+  std::fclose(file);
+}
+
+swe_test::LakeFigures grid_reference(const std::string& folder) {
+  reference::LakeSetup setup;
+  setup.bed = reference::LakeBed::Files;
+  setup.raster_file = kRaster;
+  setup.shoreline_file = kShoreline;
+  setup.spacing = kGridSpacing;
+  const reference::LakeFields fields = reference::run_lake(setup);
+  swe_test::LakeFigures figures;
+  test_support::GridVectorField transport{fields.grid, fields.wet,
+                                          std::vector<double>(fields.b.size()),
+                                          std::vector<double>(fields.b.size())};
+  for (std::size_t k = 0; k < fields.b.size(); ++k) {
+    figures.max_speed = std::max(figures.max_speed, std::hypot(fields.vx[k], fields.vy[k]));
+    transport.x[k] = fields.b[k] * fields.vx[k];
+    transport.y[k] = fields.b[k] * fields.vy[k];
+  }
+  swe_test::stream_function_figures(transport, 0.2, figures);
+  std::filesystem::create_directories(folder);
+  write_psi(figures.psi, folder + "/psi.csv");
+  return figures;
+}
+
+void print(const char* who, const swe_test::LakeFigures& f) {
+  std::printf("  %-5s max speed %.4f m/s, psi in [%.2f, %.2f] m^3/s, %zu gyre(s):", who,
+              f.max_speed, f.psi_min, f.psi_max, f.gyres.size());
+  for (const auto& gyre : f.gyres)
+    std::printf(" %s %.2f at (%.0f, %.0f)", gyre.sign > 0 ? "ccw" : "cw", gyre.extremum, gyre.x,
+                gyre.y);
+  for (const auto& island : f.islands)
+    std::printf("; island at (%.0f, %.0f) psi %.2f m^3/s (%d cuts, spread %.2f)", island.x,
+                island.y, island.psi, island.cuts, island.spread);
+  std::printf("\n");
+}
+
+void expect_within(double sph, double grid, double fraction, const char* what) {
+  EXPECT_LE(std::abs(sph - grid), fraction * std::abs(grid))
+      << what << ": SPH " << sph << ", grid " << grid;
+}
+
+void expect_no_confinement(const swe_test::RunResult& run) {
+  const swe_test::Table diagnostics = swe_test::read_table(run.folder + "/diagnostics.csv");
+  for (double confined : diagnostics.column("confined_particles")) EXPECT_EQ(confined, 0.0);
+}
+
+TEST(SweLakeIsland, StaysAtRestOnTheRasterBedAtEveryOutputTimeOver25Hours) {
+  const swe_test::RunResult& run =
+      swe_test::run_case_once("lake_island", {{"wx", "0"}, {"wy", "0"}}, "lake_island_rest");
+  ASSERT_EQ(run.exit_code, 0) << run.errors;
+  const swe_test::Table diagnostics = swe_test::read_table(run.folder + "/diagnostics.csv");
+  const auto t = diagnostics.column("t");
+  const auto speed = diagnostics.column("max_speed");
+  const auto deviation = diagnostics.column("max_surface_deviation");
+  ASSERT_EQ(t.size(), 11u);
+  EXPECT_NEAR(t.back(), 25 * 3600.0, 1e-6);
+  double worst_speed = 0, worst_deviation = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    EXPECT_LT(speed[k], 1e-3) << "t = " << t[k];
+    EXPECT_LT(deviation[k], 1e-3) << "t = " << t[k];
+    worst_speed = std::max(worst_speed, speed[k]);
+    worst_deviation = std::max(worst_deviation, deviation[k]);
+  }
+  expect_no_confinement(run);
+  std::printf("lake_island at rest: max speed %.3e m/s, max |eta| %.3e m over 25 h\n",
+              worst_speed, worst_deviation);
+}
+
+TEST(SweLakeIsland, WindDrivesTheCirculationAroundTheIslandLikeTheGridReference) {
+  const swe_test::RunResult& run = swe_test::run_case_once("lake_island", {}, "lake_island");
+  ASSERT_EQ(run.exit_code, 0) << run.errors;
+  expect_no_confinement(run);
+  const swe_test::Frame frame = swe_test::read_frame(run.folder, "lake_island");
+  EXPECT_NEAR(frame.time, 25 * 3600.0, 1e-6);
+  const swe_test::LakeFigures sph = swe_test::measure_lake(
+      frame, lake_shape(), 2 * kParticleSpacing, kGridSpacing, 2 * kParticleSpacing);
+  write_psi(sph.psi, run.folder + "/psi.csv");
+  const swe_test::LakeFigures grid =
+      grid_reference(std::filesystem::path(run.folder).parent_path().string() +
+                     "/lake_island_grid");
+  std::printf("lake_island:\n");
+  print("SPH", sph);
+  print("grid", grid);
+  ASSERT_EQ(sph.islands.size(), 1u);
+  ASSERT_EQ(grid.islands.size(), 1u);
+  EXPECT_EQ(sph.gyres.size(), grid.gyres.size());
+  expect_within(sph.max_speed, grid.max_speed, 0.15, "max speed");
+  expect_within(sph.psi_max, grid.psi_max, 0.15, "psi max");
+  expect_within(sph.psi_min, grid.psi_min, 0.15, "psi min");
+  expect_within(sph.islands[0].psi, grid.islands[0].psi, 0.15, "island psi");
+}
+
+}  // namespace
