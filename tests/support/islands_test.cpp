@@ -115,7 +115,9 @@ TEST(MetricStreamFunctionIslands, LandThatReachesTheGridsEdgeIsShoreNotAnIsland)
   EXPECT_TRUE(psi.islands.empty());
   // A lake without islands is solved as before: psi = 0 on every shore face.
   for (std::size_t c = 0; c < psi.values.size(); ++c)
-    if (!psi.wet[c]) EXPECT_EQ(psi.values[c], 0.0);
+    if (!psi.wet[c]) {
+      EXPECT_EQ(psi.values[c], 0.0);
+    }
 }
 
 TEST(MetricStreamFunctionIslands, ACutThatEndsOnAnotherIslandIsNotCounted) {

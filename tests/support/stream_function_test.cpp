@@ -99,7 +99,7 @@ TEST(MetricGyres, DoubleGyreHasTwoOppositeGyresAtTheQuarterPoints) {
 TEST(MetricGyres, NoFlowHasNoGyreAndWeakEddiesBelowTheThresholdAreIgnored) {
   const RegularGrid grid{0.0, 0.0, 1.0, 4, 4};
   GridScalarField flat{grid, std::vector<std::uint8_t>(grid.size(), 1),
-                       std::vector<double>(grid.size(), 0.0)};
+                       std::vector<double>(grid.size(), 0.0), {}};
   EXPECT_TRUE(find_gyres(flat).empty());
   flat.values[grid.index(1, 1)] = 1.0;
   flat.values[grid.index(3, 3)] = -0.1;  // 10 % of the peak: below the 20 % significance
