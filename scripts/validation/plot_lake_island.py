@@ -76,15 +76,15 @@ def main():
     figure, ax = plt.subplots(figsize=(9, 7))
     shown = ax.scatter(px - origin[0], py - origin[1], c=speed, s=4, cmap="viridis")
     mesh = water_mesh(sph["x"] - origin[0], sph["y"] - origin[1], [r - origin for r in lake_rings])
-    contours = ax.tricontour(mesh, sph["psi"], levels=levels, colors="w", linewidths=0.7)
-    ax.clabel(contours, contours.levels[::4], fontsize=7, fmt="%.0f")
+    contours = ax.tricontour(mesh, sph["psi"], levels=levels[::2], colors="k", linewidths=0.9)
+    ax.clabel(contours, contours.levels[::2], fontsize=7, fmt="%.0f")
     outline(ax, lake_rings, origin)
     ax.set_aspect("equal")
     ax.set_xlabel("x - x_island (m)")
     ax.set_ylabel("y - y_island (m)")
     figure.colorbar(shown, ax=ax, label="depth-averaged speed |v| (m/s)", shrink=0.8)
     ax.set_title("lake_island at t = %.0f h: %d particles, max |v| %.3f m/s; stream function "
-                 "(white, m^3/s)" % (time / 3600, len(px), speed.max()), fontsize=9)
+                 "(black, m^3/s)" % (time / 3600, len(px), speed.max()), fontsize=9)
     figure.savefig(os.path.join(out_folder, "lake_island_speed_psi.png"), dpi=110)
 
     # 2. The stream function of SPH and of the grid reference, same levels.
