@@ -1,5 +1,7 @@
 #include "lake_measures.hpp"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -103,6 +105,25 @@ LakeFigures measure_lake(const Frame& frame, const LakeShape& shape, double plan
   const test_support::GridVectorField transport =
       test_support::interpolate_to_grid(x, y, qx, qy, grid, interpolation_radius, shape.inside);
   stream_function_figures(transport, significance, figures);
+  return figures;
+}
+
+RestFigures expect_at_rest_every_frame(const RunResult& run, double speed_bound,
+                                       double surface_bound) {
+  const Table diagnostics = read_table(run.folder + "/diagnostics.csv");
+  const auto t = diagnostics.column("t");
+  const auto speed = diagnostics.column("max_speed");
+  const auto deviation = diagnostics.column("max_surface_deviation");
+  RestFigures figures;
+  EXPECT_EQ(t.size(), 11u);
+  if (t.empty()) return figures;
+  EXPECT_NEAR(t.back(), 25 * 3600.0, 1e-6);
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    EXPECT_LT(speed[k], speed_bound) << "t = " << t[k];
+    EXPECT_LT(deviation[k], surface_bound) << "t = " << t[k];
+    figures.worst_speed = std::max(figures.worst_speed, speed[k]);
+    figures.worst_deviation = std::max(figures.worst_deviation, deviation[k]);
+  }
   return figures;
 }
 

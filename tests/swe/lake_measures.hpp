@@ -52,4 +52,13 @@ LakeFigures measure_lake(const Frame& frame, const LakeShape& shape, double plan
 void stream_function_figures(const test_support::GridVectorField& transport, double significance,
                              LakeFigures& figures);
 
+/// The worst max_speed and max_surface_deviation over a run's output times (diagnostics.csv).
+struct RestFigures {
+  double worst_speed = 0, worst_deviation = 0;
+};
+/// Checks a run of 25 h with 11 frames and, at every output time, max_speed below `speed_bound`
+/// and max_surface_deviation below `surface_bound` (each failure names its time).
+RestFigures expect_at_rest_every_frame(const RunResult& run, double speed_bound,
+                                       double surface_bound);
+
 }  // namespace seiche::swe_test

@@ -42,19 +42,7 @@ TEST(SWE_LAKE_AT_REST_SUITE, SpeedAndSurfaceStayAtRestAtEveryOutputTimeOver25Hou
   const swe_test::RunResult& run =
       swe_test::run_case_once("lake_at_rest", {{"dx", kEllipseSpacing}}, "lake_at_rest" + kSuffix);
   ASSERT_EQ(run.exit_code, 0) << run.errors;
-  const swe_test::Table diagnostics = swe_test::read_table(run.folder + "/diagnostics.csv");
-  const auto t = diagnostics.column("t");
-  const auto speed = diagnostics.column("max_speed");
-  const auto deviation = diagnostics.column("max_surface_deviation");
-  ASSERT_EQ(t.size(), 11u);
-  EXPECT_NEAR(t.back(), 25 * 3600.0, 1e-6);
-  double worst_speed = 0, worst_deviation = 0;
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    EXPECT_LT(speed[k], 1e-3) << "t = " << t[k];
-    EXPECT_LT(deviation[k], 1e-3) << "t = " << t[k];
-    worst_speed = std::max(worst_speed, speed[k]);
-    worst_deviation = std::max(worst_deviation, deviation[k]);
-  }
+  const auto [worst_speed, worst_deviation] = swe_test::expect_at_rest_every_frame(run, 1e-3, 1e-3);
   std::printf("lake_at_rest dx = %s: max speed %.3e m/s, max |eta| %.3e m over 25 h\n",
               kEllipseSpacing.c_str(), worst_speed, worst_deviation);
 }
