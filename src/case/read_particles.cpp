@@ -4,6 +4,7 @@
 
 #include "model_builder.hpp"
 #include "seiche/particles/boundary.hpp"
+#include "seiche/particles/lattice.hpp"
 
 namespace seiche::case_reader {
 namespace {
@@ -12,32 +13,6 @@ const char* const shape_names[] = {"box", "ellipse", "polygon", "region"};
 
 std::string axis_name(int d) { return std::string(1, "xyz"[d]); }
 
-/// The shape's bounding box, or false for a Region (which covers the domain).
-bool bounding_box(const Shape& shape, int dimension, Vector3& lower, Vector3& upper) {
-  lower = upper = {0, 0, 0};
-  switch (shape.kind) {
-    case Shape::Kind::Box: lower = shape.lower; upper = shape.upper; return true;
-    case Shape::Kind::Ellipse:
-      for (int d = 0; d < dimension; ++d) {
-        lower[d] = shape.centre[d] - shape.semi_axes[d];
-        upper[d] = shape.centre[d] + shape.semi_axes[d];
-      }
-      return true;
-    case Shape::Kind::Polygon:
-      lower = {shape.vertices[0][0], shape.vertices[0][1], 0};
-      upper = lower;
-      for (const auto& vertex : shape.vertices)
-        for (int d = 0; d < 2; ++d) {
-          lower[d] = std::min(lower[d], vertex[d]);
-          upper[d] = std::max(upper[d], vertex[d]);
-        }
-      return true;
-    case Shape::Kind::Region: return false;
-  }
-  return false;
-}
-
-/// <polygon vertices="...">; the attributes that choose a file's feature need file=.
 }  // namespace
 
 std::optional<Shape> read_shape(const Element* owner, CaseContext& context, const Model& model) {
@@ -108,7 +83,7 @@ void read_particle_sets(const Element* root, CaseContext& context, Model& model)
     if (shape) {
       set.shape = *shape;
       Vector3 lower, upper;
-      if (bounding_box(set.shape, context.dimension, lower, upper)) {
+      if (shape_bounding_box(set.shape, context.dimension, lower, upper)) {
         for (int d = 0; d < context.dimension; ++d) {
           const double slack = 1e-12 * (model.domain_upper[d] - model.domain_lower[d]);
           if (lower[d] < model.domain_lower[d] - slack || upper[d] > model.domain_upper[d] + slack) {

@@ -14,6 +14,32 @@
 #include <utility>
 
 namespace seiche {
+bool shape_bounding_box(const Shape& shape, int dimension, std::array<double, 3>& lower,
+                        std::array<double, 3>& upper) {
+  lower = upper = {0, 0, 0};
+  switch (shape.kind) {
+    case Shape::Kind::Box: lower = shape.lower; upper = shape.upper; return true;
+    case Shape::Kind::Ellipse:
+      for (int d = 0; d < dimension; ++d) {
+        lower[d] = shape.centre[d] - shape.semi_axes[d];
+        upper[d] = shape.centre[d] + shape.semi_axes[d];
+      }
+      return true;
+    case Shape::Kind::Polygon:
+      if (shape.vertices.empty()) return true;
+      lower = {shape.vertices[0][0], shape.vertices[0][1], 0};
+      upper = lower;
+      for (const auto& vertex : shape.vertices)
+        for (int d = 0; d < 2; ++d) {
+          lower[d] = std::min(lower[d], vertex[d]);
+          upper[d] = std::max(upper[d], vertex[d]);
+        }
+      return true;
+    case Shape::Kind::Region: return false;
+  }
+  return false;
+}
+
 namespace {
 
 using Interval = std::pair<double, double>;
@@ -44,30 +70,13 @@ long long cells_along(double extent, double spacing) {
   return cells < 0 ? 0 : static_cast<long long>(std::min(cells, 9.0e18));
 }
 
+/// The lattice's box: the shape's bounding box, the domain for a Region.
 void bounding_box(const ParticleSet& set, int dimension, const std::array<double, 3>& domain_lower,
                   const std::array<double, 3>& domain_upper, std::array<double, 3>& lower,
                   std::array<double, 3>& upper) {
-  const Shape& shape = set.shape;
-  lower = upper = {0, 0, 0};
-  switch (shape.kind) {
-    case Shape::Kind::Box: lower = shape.lower; upper = shape.upper; break;
-    case Shape::Kind::Ellipse:
-      for (int d = 0; d < dimension; ++d) {
-        lower[d] = shape.centre[d] - shape.semi_axes[d];
-        upper[d] = shape.centre[d] + shape.semi_axes[d];
-      }
-      break;
-    case Shape::Kind::Polygon:
-      if (shape.vertices.empty()) break;
-      lower = {shape.vertices[0][0], shape.vertices[0][1], 0};
-      upper = lower;
-      for (const auto& vertex : shape.vertices)
-        for (int d = 0; d < 2; ++d) {
-          lower[d] = std::min(lower[d], vertex[d]);
-          upper[d] = std::max(upper[d], vertex[d]);
-        }
-      break;
-    case Shape::Kind::Region: lower = domain_lower; upper = domain_upper; break;
+  if (!shape_bounding_box(set.shape, dimension, lower, upper)) {
+    lower = domain_lower;
+    upper = domain_upper;
   }
 }
 

@@ -45,4 +45,9 @@ std::size_t lattice_point_count(const ParticleSet& set, int dimension,
 /// (hexagonal). Multiplying it by a depth gives a water-column volume.
 double lattice_cell_measure(const ParticleSet& set, int dimension);
 
+/// \brief The axis-aligned bounding box of a Box, Ellipse or Polygon shape (a polygon's outer
+/// ring); false, and zeros, for a Region, which covers the domain.
+bool shape_bounding_box(const Shape& shape, int dimension, std::array<double, 3>& lower,
+                        std::array<double, 3>& upper);
+
 }  // namespace seiche
