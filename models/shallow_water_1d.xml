@@ -3,7 +3,15 @@
      xml_cases/dam_break_1d.xml (wet on both sides) and dam_break_dry_1d.xml (a dry front).
      Particles are evenly spaced at dx; a case gives the channel, the particles, the walls and
      the initial depth (docs/models.md).
-       depth      b_i = sum_j V_j W_ij(R_i)                        (seed eq. 9)
+       depth      b_i = sum_j V_j (W_ij(R_i) + W_ij(R_j))/2  (seed eq. 9 with the kernel
+                  symmetrised as Hernquist & Katz 1989, eq. 2.10); with front = 1 the gather
+                  sum_j V_j W_ij(R_i) of seed eq. 9. The symmetrised sum is the depth whose
+                  volume-weighted total is the potential energy of the momentum equation below,
+                  E = (g/2) sum_i V_i b_i, so the pressure force drives the particles towards a
+                  uniform symmetrised depth. At a contact where the volumes jump (1 m | 0.01 m:
+                  100 times) the gather sum of the fine particles misses the coarse neighbours
+                  whose supports cover them, and reads a dip that the dynamics does not feel
+                  (docs/numerics.md, "Depth")
        radius     R_i = 2 hdx A_i, A_i = V_i / b_i, iterated with b (seed eq. 10); with
                   front = 1 capped at R_cap times its initial value, and b floored at b_min
                   (docs/numerics.md: at a thin front b -> 0 and R would grow without bound)
@@ -16,7 +24,8 @@
                   hdx = 1.5: without it a uniform state carries the momentum flux
                   0.985 g b^2/2 and every wave runs 0.8 % slow (docs/numerics.md, "Momentum").
                   D(v) is a Monaghan-type artificial viscosity (Monaghan 1992, eq. 4.1, with c
-                  and 1/rho of the shallow-water analogy) on approaching pairs, acting on the
+                  and 1/rho of the shallow-water analogy; its linear alpha term and its
+                  quadratic beta term, beta = 2 alpha as there) on approaching pairs, acting on the
                   jump between the two states reconstructed at the pair midpoint with
                   minmod-limited slopes (Monaghan 1997; van Leer 1979): muscl = 0 gives the
                   plain jump v_ij . r_ij. Its pair force takes the mean kernel gradient
@@ -24,16 +33,18 @@
                   unequal smoothing lengths), so that it is antisymmetric: across a strong shock
                   R falls by hr/hm, and gradW_ij(R_i) alone loses momentum there
                   (docs/numerics.md, "Dissipation").
-       positions  dx/dt = v (symplectic Euler, seed eq. 16) -->
+       positions  dx/dt = v (symplectic Euler, seed eq. 16), dt = cfl min R/(c + |v|) with
+                  cfl = 0.2 (docs/numerics.md, "Time stepping") -->
 <model dimension="1" doc="shallow-water SPH in a 1D channel (flat bed), wet or with a dry front">
   <parameters>
     <parameter name="dx" doc="initial particle spacing, m: the spacing of the case's particle lattice (no default: every case sets it)"/>
     <parameter name="hdx" doc="smoothing length over spacing (R = 2 hdx dx)">1.5</parameter>
     <parameter name="t_end" doc="end time, s (no default: every case sets it)"/>
     <parameter name="frames" doc="output frames after the initial one">10</parameter>
-    <parameter name="cfl" doc="dt = cfl min R/(c + |v|)">0.4</parameter>
+    <parameter name="cfl" doc="dt = cfl min R/(c + |v|)">0.2</parameter>
     <parameter name="g" doc="gravity, m/s^2">9.81</parameter>
-    <parameter name="alpha" doc="artificial viscosity coefficient">1</parameter>
+    <parameter name="alpha" doc="artificial viscosity coefficient, linear term">1</parameter>
+    <parameter name="beta" doc="artificial viscosity coefficient, quadratic term (Monaghan 1992: 2 alpha)">2</parameter>
     <parameter name="dissipation" doc="1: artificial viscosity on, 0: off">1</parameter>
     <parameter name="muscl" doc="1: MUSCL-limited pair jumps, 0: plain jumps">1</parameter>
     <parameter name="b_min" doc="depth floor, m">1e-6</parameter>
@@ -93,9 +104,13 @@
   </initialise>
   <equations>
     <!-- Depth by summation and support radius R = 2 hdx V/b (capped with a front), iterated
-         together (seed eqs 9-10). -->
-    <group name="depth" max_iterations="8">
-      <equation field="b">max(sum(V_j*W(R_i)), b_min)</equation>
+         together (seed eqs 9-10). Wet, the symmetrised sum (header): b_i then depends on the
+         neighbours' R_j too, and where the volumes jump a hundredfold the fixed point is
+         reached more slowly (at 1 m | 0.01 m most steps use all 12 iterations; at 1 m | 0.5 m
+         none). With a front the gather sum: the front particles' supports (up to R_cap R0)
+         would reach deep into the column. -->
+    <group name="depth" max_iterations="12">
+      <equation field="b">max(front ? sum(V_j*W(R_i)) : sum(V_j*0.5*(W(R_i) + W(R_j))), b_min)</equation>
       <equation field="A">V/b</equation>
       <equation field="R">front ? min(2*hdx*A, R_cap*R0) : 2*hdx*A</equation>
       <until><![CDATA[ max_all(abs(R - previous(R))/R) < 1e-6 ]]></until>
@@ -105,9 +120,10 @@
       <equation field="gv">grad(v.x)</equation>
     </group>
     <!-- Momentum. The pressure term is the variational form divided by the lattice's M0. The
-         viscosity is alpha c_ij h_ij (V_j / b_ij) mu_ij gradW_ij with
-         mu_ij = min(jump, 0) / (r^2 + 0.01 h_ij^2), h_ij = (R_i + R_j)/4: it acts on
-         approaching pairs only. jump = v_ij . r_ij minus the two limited half-slopes
+         viscosity is (alpha c_ij - beta mu_ij) mu_ij (V_j / b_ij) gradW_ij (Monaghan 1992,
+         eq. 4.1) with mu_ij = h_ij min(jump, 0) / (r^2 + 0.01 h_ij^2), h_ij = (R_i + R_j)/4:
+         it acts on approaching pairs only; the quadratic term holds the strong shocks
+         (Mach 12 into 0.01 m of water). jump = v_ij . r_ij minus the two limited half-slopes
          minmod(r_ij . grad(v)_k r_ij, v_ij . r_ij), k = i, j: the jump of the midpoint
          reconstructions, which is O(dx^2) where v is smooth and v_ij . r_ij at a shock. Both
          terms are antisymmetric in the pair (the mean of gradW(R_i) and gradW(R_j)), so the
@@ -115,12 +131,19 @@
     <group name="momentum">
       <rate field="v"><![CDATA[
         -0.5*g/M0*sum(V_j*(gradW(R_i) + gradW(R_j)))
-        + dissipation*alpha*sum(
-            V_j/(0.5*(b_i + b_j))*0.5*(sqrt(g*b_i) + sqrt(g*b_j))*0.25*(R_i + R_j)
-            *min(dot(v_i - v_j, r_ij)
-                 - muscl*0.5*(minmod(r_ij.x*dot(r_ij, gv_i), dot(v_i - v_j, r_ij))
-                              + minmod(r_ij.x*dot(r_ij, gv_j), dot(v_i - v_j, r_ij))), 0)
-            /(dot(r_ij, r_ij) + 0.000625*(R_i + R_j)^2)
+        + dissipation*sum(
+            V_j/(0.5*(b_i + b_j))
+            *(alpha*0.5*(sqrt(g*b_i) + sqrt(g*b_j))
+              - beta*(0.25*(R_i + R_j)
+                  *min(dot(v_i - v_j, r_ij)
+                       - muscl*0.5*(minmod(r_ij.x*dot(r_ij, gv_i), dot(v_i - v_j, r_ij))
+                                    + minmod(r_ij.x*dot(r_ij, gv_j), dot(v_i - v_j, r_ij))), 0)
+                  /(dot(r_ij, r_ij) + 0.000625*(R_i + R_j)^2)))
+            *(0.25*(R_i + R_j)
+              *min(dot(v_i - v_j, r_ij)
+                   - muscl*0.5*(minmod(r_ij.x*dot(r_ij, gv_i), dot(v_i - v_j, r_ij))
+                                + minmod(r_ij.x*dot(r_ij, gv_j), dot(v_i - v_j, r_ij))), 0)
+              /(dot(r_ij, r_ij) + 0.000625*(R_i + R_j)^2))
             *0.5*(gradW(R_i) + gradW(R_j)))
       ]]></rate>
     </group>
