@@ -1,8 +1,10 @@
 /// \file
 /// \brief Pair stages: one fused pass over the CSR neighbour list in gather form.
 ///
-/// The pairs of a thread's particles are contiguous in the list, so they are cut into blocks of
-/// kBlockLanes pairs (a block may span several particles i); the j indices are read in place
+/// The particles are cut into chunks of about equal pair counts (16 per thread, taken by
+/// whichever thread is free). The pairs of a chunk's particles are contiguous in the list, so
+/// they are cut into blocks of kBlockLanes pairs (a block may span several particles i); the j
+/// indices are read in place
 /// from the list, and the block's runs of equal i are found once. Each instruction is one loop
 /// over the block's lanes: LoadField broadcasts the i value over its run, LoadFieldJ gathers at
 /// j, the kernel ops call the batch kernels. What depends on i alone is taken once per run, as a
@@ -327,7 +329,10 @@ void accumulate(const PreparedCode& prepared, RegisterBlock& registers, const Pa
   }
 }
 
-/// The first particle of thread `part`'s range: ranges hold about equal numbers of pairs.
+/// Chunks of a pair pass per thread with more than one thread (taken dynamically).
+constexpr int kPairChunksPerThread = 16;
+
+/// The first particle of chunk `part` of `parts`: chunks hold about equal numbers of pairs.
 std::size_t balanced_start(const std::vector<std::uint64_t>& offsets, std::size_t set_begin,
                            std::size_t set_end, int part, int parts) {
   if (part == 0) return set_begin;
@@ -416,26 +421,33 @@ void run_pair_stage(const plan::Stage& stage, const PreparedCode& prepared, Stag
 #pragma omp parallel num_threads(context.threads)
   {
     const int part = omp_get_thread_num(), parts = omp_get_num_threads();
-    const std::size_t begin = balanced_start(list.offsets, set_begin, set_end, part, parts);
-    const std::size_t end = balanced_start(list.offsets, set_begin, set_end, part + 1, parts);
     std::vector<double*> sums(store_count);
-    for (std::size_t s = 0; s < store_count; ++s) {
+    for (std::size_t s = 0; s < store_count; ++s)
       sums[s] = fresh[s] ? results[s].data() - set_begin : targets[s];  // indexed by particle
-      std::fill(sums[s] + begin, sums[s] + end, 0.0);
-    }
     RegisterBlock registers(prepared.register_count);
     fill_uniforms(prepared, context, registers);
     PairBlock block;
-    const std::uint64_t pair_end = end > begin ? list.offsets[end] : 0;
-    std::size_t i = begin;
-    for (std::uint64_t first = end > begin ? list.offsets[begin] : 0; first < pair_end;
-         first += kBlockLanes) {
-      const int lanes = static_cast<int>(std::min<std::uint64_t>(kBlockLanes, pair_end - first));
-      describe_block(list, first, lanes, i, block);
-      run_pair_block(prepared, sources, context, registers, block);
-      accumulate(prepared, registers, block, sums);
+    // Chunks of about equal pair counts, taken by whichever thread is free: a thread that the
+    // system deschedules (another program on the cores, a slow vCPU) does not hold the others
+    // up at the barrier. A particle's sum is made within one chunk, in list order, so the
+    // rounding is the same for any chunking and thread count.
+    const int chunks = parts == 1 ? 1 : kPairChunksPerThread * parts;
+#pragma omp for schedule(dynamic, 1)
+    for (int chunk = 0; chunk < chunks; ++chunk) {
+      const std::size_t begin = balanced_start(list.offsets, set_begin, set_end, chunk, chunks);
+      const std::size_t end = balanced_start(list.offsets, set_begin, set_end, chunk + 1, chunks);
+      for (std::size_t s = 0; s < store_count; ++s) std::fill(sums[s] + begin, sums[s] + end, 0.0);
+      const std::uint64_t pair_end = end > begin ? list.offsets[end] : 0;
+      std::size_t i = begin;
+      for (std::uint64_t first = end > begin ? list.offsets[begin] : 0; first < pair_end;
+           first += kBlockLanes) {
+        const int lanes = static_cast<int>(std::min<std::uint64_t>(kBlockLanes, pair_end - first));
+        describe_block(list, first, lanes, i, block);
+        run_pair_block(prepared, sources, context, registers, block);
+        accumulate(prepared, registers, block, sums);
+      }
     }
-#pragma omp barrier
+    // (the implicit barrier of `omp for`)
     // Swap-in step of the gather form: every sum is final, copy each thread's slice back.
     std::size_t copy_begin = 0, copy_end = 0;
     slice(set_begin, set_end, part, parts, copy_begin, copy_end);
