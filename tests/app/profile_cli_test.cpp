@@ -1,4 +1,5 @@
-// `seiche run --profile` through the binary on a small lake: the table's rows exist, the phases
+// `seiche run --profile` through the binary on thacker_2d (a 2D case whose depth group is
+// iterated, which the lake model's is not): the table's rows exist, the phases
 // and the kinds of work each add up to at most the run's wall time (to the printed rounding),
 // the iterations of the depth group match run.log's summary line, and without --profile only
 // that line is written. No wall-clock figure is asserted.
@@ -14,7 +15,7 @@
 namespace seiche::app_test {
 namespace {
 
-const std::string kLake = std::string("'") + SEICHE_SOURCE_DIR + "/xml_cases/lake_at_rest.xml'";
+const std::string kCase = std::string("'") + SEICHE_SOURCE_DIR + "/xml_cases/thacker_2d.xml'";
 constexpr int kSteps = 20;
 /// The table prints seconds to 4 decimals: each row is within this of its value.
 constexpr double kRounding = 0.5e-4;
@@ -72,8 +73,8 @@ void expect_within_wall(const Section& rows, const std::vector<std::string>& exc
 }
 
 TEST(ProfileCli, TableRowsExistAndAddUpToAtMostTheWallTime) {
-  const std::string where = scratch("profile_lake");
-  const Outcome run = run_seiche(where, "", "run " + kLake + " --set dx=100 --threads 2 -o out "
+  const std::string where = scratch("profile_thacker");
+  const Outcome run = run_seiche(where, "", "run " + kCase + " --threads 2 -o out "
                                  "--max-steps " + std::to_string(kSteps) + " --profile");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const Section phases = section(run.out, "phase");
@@ -112,7 +113,7 @@ TEST(ProfileCli, TableRowsExistAndAddUpToAtMostTheWallTime) {
 
 TEST(ProfileCli, WithoutProfileOnlyTheSummaryLine) {
   const std::string where = scratch("profile_off");
-  const Outcome run = run_seiche(where, "", "run " + kLake + " --set dx=100 -o out --max-steps 5");
+  const Outcome run = run_seiche(where, "", "run " + kCase + " -o out --max-steps 5");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(run.out.find("pair passes"), std::string::npos) << run.out;
   const std::string log = slurp(where + "/out/run.log");
@@ -123,7 +124,7 @@ TEST(ProfileCli, WithoutProfileOnlyTheSummaryLine) {
 
 TEST(ProfileCli, ProfileTakesNoValue) {
   const std::string where = scratch("profile_value");
-  const Outcome run = run_seiche(where, "", "run " + kLake + " --profile=yes");
+  const Outcome run = run_seiche(where, "", "run " + kCase + " --profile=yes");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("seiche: error: '--profile' takes no value"), std::string::npos)
       << run.err;
