@@ -118,7 +118,7 @@
          at rest. Near a curved wall the lattice points and their mirror images are unevenly
          spaced, so the areas there range over about 0.5-1.4 dx^2 (the inner lattice: dx^2/1.01);
          the kernel sum would be off by -18 % to +37 % with uniform areas. -->
-    <group name="calibrate" max_iterations="400">
+    <group name="calibrate" max_iterations="1000">
       <equation field="S">sum(A_j*W(R_i))</equation>
       <equation field="A">A/S</equation>
       <until><![CDATA[ max_all(abs(S - 1)) < 1e-7 ]]></until>

@@ -325,8 +325,7 @@ void GhostBoundary::filter(const ParticleStore& store, const double* radius, Nei
   for (std::size_t g = 0; g < made.size(); ++g) {
     const Image& image = images_[g];
     made[g].wall = image.wall;
-    std::copy(image.wall_edges, image.wall_edges + 2, made[g].edges);
-    std::copy(image.wall_point, image.wall_point + 2, made[g].point);
+    made[g].source = image.source;
   }
   walls::drop_hidden_pairs(hiding, made, store, radius, list, threads);
 }

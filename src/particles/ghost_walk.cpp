@@ -168,8 +168,6 @@ class GhostBoundary::Walk {
     std::copy(&kIdentity[0][0], &kIdentity[0][0] + 9, &before.linear[0][0]);
     Image image = reflected_image(compose(before, reflect, offset), before);
     image.wall = boundary_.rings_[r].wall;
-    std::copy(closest.edges, closest.edges + 2, image.wall_edges);
-    std::copy(closest.point, closest.point + 2, image.wall_point);
     return image;
   }
 

@@ -7,7 +7,9 @@
 /// of the pair lies within R/2 <= Rmax/2 of an edge. So only pairs with an end flagged "within
 /// Rmax/2 of an edge" are tested (the flag is computed a little wider, by a relative 1e-9, so
 /// rounding cannot leave one out); every other real pair is kept without a test. Ghost pairs are
-/// all tested (there are few: ghosts exist only within Rmax of a wall).
+/// all tested (there are few: ghosts exist only within Rmax of a wall). A ring image is tested by
+/// the segment to its source, which may be longer than Rmax (up to Rmax plus twice the source's
+/// distance to the wall), so that test never takes the shortcut.
 #include "pair_visibility.hpp"
 
 #include <omp.h>
@@ -20,13 +22,9 @@
 namespace seiche::walls {
 namespace {
 
-bool segment_hidden(const std::vector<HidingWall>& walls, const double* from, const double* to,
-                    int own_wall, const int* own_edges) {
-  for (const HidingWall& wall : walls) {
-    const bool own = wall.wall == own_wall;
-    if (wall.edges->segment_meets(from, to, own ? own_edges[0] : -1, own ? own_edges[1] : -1))
-      return true;
-  }
+bool segment_hidden(const std::vector<HidingWall>& walls, const double* from, const double* to) {
+  for (const HidingWall& wall : walls)
+    if (wall.edges->segment_meets(from, to)) return true;
   return false;
 }
 
@@ -84,7 +82,6 @@ void drop_hidden_pairs(const std::vector<HidingWall>& walls, const std::vector<G
   std::vector<std::uint32_t> kept(real, 0);
   bool dropped = false;
   const auto rows = static_cast<std::ptrdiff_t>(real);
-  const int no_edges[2] = {-1, -1};
 #pragma omp parallel for schedule(dynamic, 256) num_threads(threads) reduction(|| : dropped)
   for (std::ptrdiff_t i = 0; i < rows; ++i) {
     const double from[2] = {x[0][i], x[1][i]};
@@ -98,14 +95,18 @@ void drop_hidden_pairs(const std::vector<HidingWall>& walls, const std::vector<G
       if (j < real) {
         if (j != static_cast<std::uint32_t>(i) && (near_i || near[j])) {
           const double to[2] = {x[0][j], x[1][j]};
-          hidden = segment_hidden(walls, from, to, -1, no_edges);
+          hidden = segment_hidden(walls, from, to);
         }
       } else {
-        const double to[2] = {x[0][j], x[1][j]};
         const GhostWallPoint& made = ghosts[j - real];
-        hidden = made.wall >= 0 ? image_in_water[j - real] ||
-                                      segment_hidden(walls, from, made.point, made.wall, made.edges)
-                                : segment_hidden(walls, from, to, -1, no_edges);
+        if (made.wall >= 0) {
+          const double source[2] = {x[0][made.source], x[1][made.source]};
+          hidden = image_in_water[j - real] ||
+                   (made.source != static_cast<std::uint32_t>(i) && segment_hidden(walls, from, source));
+        } else {
+          const double to[2] = {x[0][j], x[1][j]};
+          hidden = segment_hidden(walls, from, to);
+        }
       }
       row[count] = j;
       count += hidden ? 0 : 1;

@@ -65,8 +65,6 @@ class PolygonWall final : public ClosestPointWall {
       result.normal[a] = found.normal[a];
     }
     result.signed_distance = index_.in_water(point) ? -found.distance : found.distance;
-    result.edges[0] = found.edges[0];
-    result.edges[1] = found.edges[1];
     return result;
   }
 

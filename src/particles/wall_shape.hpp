@@ -23,7 +23,6 @@ struct WallPoint {
   double point[2];
   double normal[2];        ///< unit: the image's linear map is I - 2 n n^T
   double signed_distance;  ///< |x - p|, negative on the water side
-  int edges[2] = {-1, -1};  ///< a polygon's edges that hold `point` (-1: none)
 };
 
 class ClosestPointWall {

@@ -79,17 +79,10 @@ struct BruteForceWall {
     return best;
   }
 
-  /// The segment from x to y meets an edge, leaving out edges within `ignore` of y (the edges
-  /// that hold a wall point y).
-  bool hidden(const Point& x, const Point& y, double ignore) const {
-    for (const Edge& edge : edges) {
-      if (ignore > 0) {
-        const Point d = minus(edge.b, edge.a);
-        const double t = std::clamp(((y[0] - edge.a[0]) * d[0] + (y[1] - edge.a[1]) * d[1]) / (d[0] * d[0] + d[1] * d[1]), 0.0, 1.0);
-        if (std::hypot(edge.a[0] + t * d[0] - y[0], edge.a[1] + t * d[1] - y[1]) < ignore) continue;
-      }
+  /// The segment from x to y meets an edge.
+  bool hidden(const Point& x, const Point& y) const {
+    for (const Edge& edge : edges)
       if (segments_share_a_point(x, y, edge.a, edge.b)) return true;
-    }
     return false;
   }
 };
@@ -177,14 +170,15 @@ std::vector<Pair> expected_pairs(const Scene& scene, const std::vector<Image>& i
     for (std::size_t j = 0; j < real; ++j) {
       const Point xj = scene.position(j);
       const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], reach = std::max(R[i], R[j]);
-      if (dx * dx + dy * dy < reach * reach && (!visibility || i == j || !brute.hidden(xi, xj, 0)))
+      if (dx * dx + dy * dy < reach * reach && (!visibility || i == j || !brute.hidden(xi, xj)))
         pairs.emplace_back(i, j, -1);
     }
     for (const Image& image : images) {
       const double dx = xi[0] - image.position[0], dy = xi[1] - image.position[1];
       const double reach = std::max(R[i], R[image.source]);
       if (dx * dx + dy * dy < reach * reach &&
-          (!visibility || (!scene.in_water(image.position) && !brute.hidden(xi, image.wall_point, 1e-9))))
+          (!visibility || (!scene.in_water(image.position) &&
+                           (image.source == i || !brute.hidden(xi, scene.position(image.source))))))
         pairs.emplace_back(i, image.source, image.ring);
     }
   }

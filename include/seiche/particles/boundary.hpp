@@ -129,8 +129,7 @@ class GhostBoundary : public PairFilter {
   /// position = linear * x_source + offset; vectors map by `linear` alone. `reflected`: a wall
   /// or mirror reflection is part of the map; `shift`: the periodic translation T applied before
   /// the first reflection (the image rules make every periodic copy before any reflection).
-  /// `wall` >= 0: the image of a ring of closest-point wall `wall`, made at `wall_point`, which
-  /// lies on that wall's edges `wall_edges` (-1 unused; only a polygon has edges).
+  /// `wall` >= 0: the image of a ring of closest-point wall `wall`.
   struct Image {
     std::uint32_t source;
     double linear[3][3];
@@ -138,8 +137,6 @@ class GhostBoundary : public PairFilter {
     bool reflected = false;
     double shift[3] = {0, 0, 0};
     int wall = -1;
-    int wall_edges[2] = {-1, -1};
-    double wall_point[2] = {0, 0};
   };
   /// The plane x_axis = position; `inward` is +1 when the interior is x_axis > position.
   struct Plane {
