@@ -31,10 +31,14 @@
      surface slope that the normal momentum balance demands (v.n = 0 at the wall, so
      g d(eta)/dn = tau.n / b): an image at offset d from its source carries
      eta_source + tau.d / (g b_source), tau = r(t) k_v |w| w the wind stress (the input
-     wind_stress); without wind that is the plain mirror of trap 3. The ordering term P(S) = sum_j A_j b_ij (S_i + S_j - 2) gradW_ij is the force of the
-     potential (1/2) sum_i A_i (S_i - 1)^2 on the kernel sum S_i = sum_j A_j W_ij
-     (docs/validation.md, "Lake model"): the calibrated start has S = 1, so the lake at rest
-     feels none of it, while a disordered neighbourhood is pushed back to order.
+     wind_stress); without wind that is the plain mirror of trap 3. The ordering term
+     g P(S) = g sum_j A_j (b_i (S_i - 1) + (b_j^2 / b_i) (S_j - 1)) gradW_ij is the gradient in x_i,
+     over the volume V_i, of the potential energy (1/2) g sum_i A_i (b_i (S_i - 1))^2 of the
+     surface error b (S - 1) of the kernel sum S_i = sum_j A_j W_ij (areas, depths and radii held,
+     the neighbour's kernel taken at R_i; docs/validation.md, "Lake model"): conservative over
+     any bed, it cannot feed a disturbance where the depth changes between neighbours. The
+     calibrated start has S = 1, so the lake at rest feels none of it, while a disordered
+     neighbourhood is pushed back to order.
      Still water at t = 0; the wind, 10 m above the surface, is constant after a linear ramp. -->
 <model dimension="2" doc="depth-averaged shallow-water SPH for wind-driven lakes with solid walls">
   <parameters>
@@ -117,7 +121,9 @@
          the bed-corrected summation is then b_i = -z_i sum_j A_j W_ij = -z_i: the lake starts
          at rest. Near a curved wall the lattice points and their mirror images are unevenly
          spaced, so the areas there range over about 0.5-1.4 dx^2 (the inner lattice: dx^2/1.01);
-         the kernel sum would be off by -18 % to +37 % with uniform areas. -->
+         the kernel sum would be off by -18 % to +37 % with uniform areas. The slowest parts of
+         the iteration are row-by-row patterns of areas next to a wall: next to lake_island's
+         island it takes 450-500 passes, the other lakes fewer than 400. -->
     <group name="calibrate" max_iterations="1000">
       <equation field="S">sum(A_j*W(R_i))</equation>
       <equation field="A">A/S</equation>
@@ -178,7 +184,7 @@
       <equation field="v"><![CDATA[
         (v + dt*(
             -g*grad_eta
-            - beta*g*sum(A_j*0.5*(b_i + b_j)*(S_i + S_j - 2)*gradW(R_i))
+            - beta*g*sum(A_j*(b_i*(S_i - 1) + b_j^2/b_i*(S_j - 1))*gradW(R_i))
             + repulsion*g*sum(V_j/(0.5*(V_i + V_j))*0.5*(b_i + b_j)/sqrt(0.5*(A_i + A_j))
                               *max(1 - norm(r_ij)/(image0_i > 0 && own_image_ij
                                                    ? min(image0_i, core*sqrt(0.5*(A_i + A_j)))

@@ -21,7 +21,7 @@
 ///              gvx = grad(v.x),  gvy = grad(v.y)
 ///   momentum:  v = (v + dt*(
 ///                    -g*vec(Myy*ge.x - Mxy*ge.y, Mxx*ge.y - Myx*ge.x)/(Mxx*Myy - Mxy*Myx)
-///                    - beta*g*sum(A_j*0.5*(b_i + b_j)*(S_i + S_j - 2)*gradW(R_i))
+///                    - beta*g*sum(A_j*(b_i*(S_i - 1) + b_j^2/b_i*(S_j - 1))*gradW(R_i))
 ///                    + repulsion*g*sum(V_j/(0.5*(V_i + V_j))*0.5*(b_i + b_j)/sqrt(0.5*(A_i + A_j))
 ///                        *max(1 - norm(r_ij)/(image0_i > 0 && (x_i.x - home_x_j)^2 + (x_i.y - home_y_j)^2 == 0
 ///                                             ? min(image0_i, core*sqrt(0.5*(A_i + A_j)))
@@ -381,7 +381,7 @@ void NativeLakeStep::momentum_and_move(int threads) {
       const double t = kernel::support_fraction(distance, inverse_radius);
       const double factor = gradient_scale * kernel::gradient_over_q(t);
       const double gradient_x = factor * rx, gradient_y = factor * ry;
-      const double order = area[j] * 0.5 * (bi + b[j]) * (si + kernel_sum[j] - 2.0);
+      const double order = area[j] * (bi * (si - 1.0) + b[j] * b[j] / bi * (kernel_sum[j] - 1.0));
       order_x += order * gradient_x;
       order_y += order * gradient_y;
       const double spacing = std::sqrt(0.5 * (area_i + area[j]));

@@ -33,9 +33,9 @@
      surface slope that the normal momentum balance demands (v.n = 0 at the wall, so
      g d(eta)/dn = tau.n / b): an image at offset d from its source carries
      eta_source + r(t) k_v |w| (w.d) / (g b_source); without wind that is the plain mirror of
-     trap 3. The ordering term P(S) = sum_j A_j b_ij (S_i + S_j - 2) gradW_ij is the force of the
-     potential (1/2) sum_i A_i (S_i - 1)^2 on the kernel sum S_i = sum_j A_j W_ij
-     (docs/validation.md, "Lake model"): the calibrated start has S = 1, so the lake at rest
+     trap 3. The ordering term P(S) = sum_j A_j (b_i (S_i - 1) + (b_j^2 / b_i) (S_j - 1)) gradW_ij
+     is the force per volume of the potential (1/2) sum_i A_i (b_i (S_i - 1))^2 on the kernel sum
+     S_i = sum_j A_j W_ij (docs/validation.md, "Lake model"): the calibrated start has S = 1, so the lake at rest
      feels none of it, while a disordered neighbourhood is pushed back to order.
      Still water at t = 0; the wind, 10 m above the surface, is constant after a linear ramp. -->
 <model dimension="2" doc="depth-averaged shallow-water SPH for wind-driven lakes with solid walls">
@@ -171,7 +171,7 @@
       <equation field="v"><![CDATA[
         (v + dt*(
             -g*vec(Myy*ge.x - Mxy*ge.y, Mxx*ge.y - Myx*ge.x)/(Mxx*Myy - Mxy*Myx)
-            - beta*g*sum(A_j*0.5*(b_i + b_j)*(S_i + S_j - 2)*gradW(R_i))
+            - beta*g*sum(A_j*(b_i*(S_i - 1) + b_j^2/b_i*(S_j - 1))*gradW(R_i))
             + repulsion*g*sum(V_j/(0.5*(V_i + V_j))*0.5*(b_i + b_j)/sqrt(0.5*(A_i + A_j))
                               *max(1 - norm(r_ij)/(image0_i > 0 && (x_i.x - home_x_j)^2 + (x_i.y - home_y_j)^2 == 0
                                                    ? min(image0_i, core*sqrt(0.5*(A_i + A_j)))

@@ -2,7 +2,8 @@
 // shoreline data/lake_island_shore.geojson with the island as its interior ring, the bed raster
 // data/lake_island_bed.tif), 25 h at the case's default dx = 25 m:
 // - at rest (no wind, --set wx=0 wy=0) on the raster bed: max speed below 1e-3 m/s and the
-//   surface within 1 mm (max |eta|) at every output time;
+//   surface within 1 mm (max |eta|) at every output time, no particle confined, and the
+//   kernel-sum calibration converged (run.log names no capped 'calibrate' group);
 // - under the default wind, against the independent C-grid solver of bench/reference run here on
 //   the same two files (lake_grid's LakeBed::Files, 25 m cells): max speed, the stream
 //   function's extrema and the island's value (the net transport between the shore and the
@@ -18,6 +19,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "lake_grid_figures.hpp"
@@ -94,6 +97,11 @@ TEST(SweLakeIsland, StaysAtRestOnTheRasterBedAtEveryOutputTimeOver25Hours) {
   ASSERT_EQ(run.exit_code, 0) << run.errors;
   const auto [worst_speed, worst_deviation] = swe_test::expect_at_rest_every_frame(run, 1e-3, 1e-3);
   expect_no_confinement(run);
+  std::ifstream log(run.folder + "/run.log");
+  ASSERT_TRUE(log) << run.folder << "/run.log";
+  std::stringstream text;
+  text << log.rdbuf();
+  EXPECT_EQ(text.str().find("group 'calibrate' hit its iteration cap"), std::string::npos);
   std::printf("lake_island at rest: max speed %.3e m/s, max |eta| %.3e m over 25 h\n",
               worst_speed, worst_deviation);
 }
