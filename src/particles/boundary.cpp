@@ -321,7 +321,7 @@ void GhostBoundary::filter(const ParticleStore& store, const double* radius, Nei
                            int threads) const {
   std::vector<walls::HidingWall> hiding;
   for (int w : hiding_) hiding.push_back({w, walls_[w]->hiding_edges()});
-  std::vector<walls::GhostWallPoint> made(std::min(images_.size(), store.ghost_count()));
+  std::vector<walls::GhostOrigin> made(std::min(images_.size(), store.ghost_count()));
   for (std::size_t g = 0; g < made.size(); ++g) {
     const Image& image = images_[g];
     made[g].wall = image.wall;

@@ -60,7 +60,7 @@ void compact_rows(NeighbourList& list, const std::vector<std::uint32_t>& kept) {
 
 }  // namespace
 
-void drop_hidden_pairs(const std::vector<HidingWall>& walls, const std::vector<GhostWallPoint>& ghosts,
+void drop_hidden_pairs(const std::vector<HidingWall>& walls, const std::vector<GhostOrigin>& ghosts,
                        const ParticleStore& store, const double* radius, NeighbourList& list,
                        int threads) {
   const std::size_t real = store.real_count();
@@ -98,7 +98,7 @@ void drop_hidden_pairs(const std::vector<HidingWall>& walls, const std::vector<G
           hidden = segment_hidden(walls, from, to);
         }
       } else {
-        const GhostWallPoint& made = ghosts[j - real];
+        const GhostOrigin& made = ghosts[j - real];
         if (made.wall >= 0) {
           const double source[2] = {x[0][made.source], x[1][made.source]};
           hidden = image_in_water[j - real] ||

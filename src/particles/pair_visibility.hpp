@@ -14,7 +14,7 @@ class PolygonIndex;
 
 /// What made a ghost: for the image of a ring (wall >= 0), that wall and the real particle it
 /// mirrors; wall = -1 for every other ghost.
-struct GhostWallPoint {
+struct GhostOrigin {
   int wall = -1;
   std::uint32_t source = 0;
 };
@@ -31,7 +31,7 @@ struct HidingWall {
 /// or the segment x_i x_s meets an edge (i sees s's image only where it sees s; s = i is always
 /// seen); a pair with any other ghost g whose segment x_i x_g meets an edge. Rows keep their order. `radius`: every
 /// particle's support radius.
-void drop_hidden_pairs(const std::vector<HidingWall>& walls, const std::vector<GhostWallPoint>& ghosts,
+void drop_hidden_pairs(const std::vector<HidingWall>& walls, const std::vector<GhostOrigin>& ghosts,
                        const ParticleStore& store, const double* radius, NeighbourList& list,
                        int threads);
 
