@@ -320,7 +320,7 @@ double GhostBoundary::wall_distance(const double* point) const {
 void GhostBoundary::filter(const ParticleStore& store, const double* radius, NeighbourList& list,
                            int threads) const {
   std::vector<walls::HidingWall> hiding;
-  for (int w : hiding_) hiding.push_back({w, walls_[w]->hiding_edges()});
+  for (int w : hiding_) hiding.push_back({walls_[w]->hiding_edges()});
   std::vector<walls::GhostOrigin> made(std::min(images_.size(), store.ghost_count()));
   for (std::size_t g = 0; g < made.size(); ++g) {
     const Image& image = images_[g];

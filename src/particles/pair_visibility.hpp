@@ -19,9 +19,8 @@ struct GhostOrigin {
   std::uint32_t source = 0;
 };
 
-/// A wall whose edges hide pairs, with its index among the closest-point walls.
+/// A wall whose edges hide pairs.
 struct HidingWall {
-  int wall;
   const PolygonIndex* edges;
 };
 

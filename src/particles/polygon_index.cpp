@@ -240,12 +240,11 @@ bool PolygonIndex::in_water(const double* point) const {
   return inside;
 }
 
-bool PolygonIndex::segment_meets(const double* a, const double* b, int skip_a, int skip_b) const {
+bool PolygonIndex::segment_meets(const double* a, const double* b) const {
   const double low[2] = {std::min(a[0], b[0]), std::min(a[1], b[1])};
   const double high[2] = {std::max(a[0], b[0]), std::max(a[1], b[1])};
   const polygon_rings::Point from{a[0], a[1]}, to{b[0], b[1]};
   return visit_box(low, high, [&](int e) {
-    if (e == skip_a || e == skip_b) return false;
     const Edge& edge = edges_[e];
     return polygon_rings::segments_meet(from, to, {edge.a[0], edge.a[1]}, {edge.b[0], edge.b[1]})
         .has_value();

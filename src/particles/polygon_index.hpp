@@ -52,8 +52,8 @@ class PolygonIndex {
   bool any_within(int ring, const double* point, double reach) const;
   /// Inside the outer ring and outside every hole (a point on an edge may go either way).
   bool in_water(const double* point) const;
-  /// Whether the closed segment [a, b] meets an edge other than `skip_a` and `skip_b`.
-  bool segment_meets(const double* a, const double* b, int skip_a = -1, int skip_b = -1) const;
+  /// Whether the closed segment [a, b] meets an edge.
+  bool segment_meets(const double* a, const double* b) const;
 
  private:
   struct Edge {
