@@ -124,7 +124,7 @@
          the kernel sum would be off by -18 % to +37 % with uniform areas. The slowest parts of
          the iteration are row-by-row patterns of areas next to a wall: next to lake_island's
          island it takes 450-500 passes, the other lakes fewer than 400. -->
-    <group name="calibrate" max_iterations="1000">
+    <group name="calibrate" max_iterations="3000">
       <equation field="S">sum(A_j*W(R_i))</equation>
       <equation field="A">A/S</equation>
       <until><![CDATA[ max_all(abs(S - 1)) < 1e-7 ]]></until>

@@ -26,7 +26,7 @@
   </parameters>
   <raster name="bed_map" file="data/lake_balaton_bed.tif"/>
   <domain lower="512300, 152900" upper="583400, 191500"/>
-  <particles name="water" spacing="dx">
+  <particles name="water" spacing="dx" clearance="0.25*dx">
     <polygon file="data/lake_balaton_shore.geojson"/>
   </particles>
   <boundaries>

@@ -3,9 +3,10 @@
 
     scripts/data/make_lake_balaton.py [OUT_FOLDER]      (default: xml_cases/data)
 
-writes OUT_FOLDER/lake_balaton_shore.geojson and OUT_FOLDER/lake_balaton_bed.tif, both in
-EPSG:23700 (HD72 / EOV, the Hungarian national grid, metres; x east, y north). Their output is
-committed, so that running a case needs neither GMT nor its shoreline database.
+writes, in OUT_FOLDER, lake_balaton_gshhg.geojson (the shoreline as the database gives it),
+lake_balaton_shore.geojson (the same, its corners rounded: the case's shore) and
+lake_balaton_bed.tif, all in EPSG:23700 (HD72 / EOV, the Hungarian national grid, metres; x east,
+y north). Their output is committed, so that running a case needs neither GMT nor its database.
 
 Shoreline. Lake Balaton's shore from the GSHHG database (Wessel & Smith 1996; version 2.3.7,
 full resolution), which Debian packages for GMT (gmt, gmt-gshhg-full):
@@ -14,7 +15,13 @@ prints the level-2 (lake) shore segments in the region, cut where the database's
     gmt connect -T1e-6
 joins the segments whose ends coincide into one closed ring (480 vertices, counter-clockwise).
 The ring is reprojected vertex by vertex from WGS 84 (EPSG:4326) with OGR and written as one
-Polygon feature. GDAL's GeoJSON driver writes the CRS as the `crs` member of GeoJSON's 2008
+Polygon feature (lake_balaton_gshhg.geojson). Its vertices are 390 m apart on average and it
+turns by up to 60 degrees at one vertex; mirror walls need a shore that is smooth over a kernel
+radius (R0 = 320 m at dx = 100 m; docs/real-lakes.md, "Your own lake"), so the case's shore
+(lake_balaton_shore.geojson) is the ring after CHAIKIN_PASSES passes of Chaikin's corner cutting
+(Chaikin 1974: each edge is replaced by its points at 1/4 and 3/4, which converges to a
+quadratic B-spline through the edges' midpoints): 3840 vertices, none turning by more than
+9 degrees, the area 0.03 km^2 smaller. GDAL's GeoJSON driver writes the CRS as the `crs` member of GeoJSON's 2008
 draft (RFC 7946 dropped it and allows only WGS 84 degrees); GDAL, and so Seiche, reads it back.
 
 Bed. No public bathymetry raster of Balaton is at hand, so the bed is SYNTHETIC: a depth that
@@ -53,6 +60,7 @@ EPSG = 23700
 REGION = "17.1/18.3/46.6/47.2"   # lon_min/lon_max/lat_min/lat_max, degrees
 D_SHORE, SHELF, MEAN_DEPTH = 1.0, 700.0, 3.2   # m, m, m
 CELL, NO_DATA = 50.0, -9999.0
+CHAIKIN_PASSES = 3
 GSHHG_FILE = "/usr/share/gmt-gshhg/binned_GSHHS_f.nc"
 
 
@@ -80,6 +88,25 @@ def gmt_ring():
     return rings[0][:-1]
 
 
+def chaikin(ring):
+    """One pass of corner cutting over a closed ring: each edge (a, b) gives 3a/4 + b/4, a/4 + 3b/4."""
+    cut = []
+    for (ax, ay), (bx, by) in zip(ring, ring[1:] + ring[:1]):
+        cut.append((0.75 * ax + 0.25 * bx, 0.75 * ay + 0.25 * by))
+        cut.append((0.25 * ax + 0.75 * bx, 0.25 * ay + 0.75 * by))
+    return cut
+
+
+def largest_turn(ring):
+    """The largest change of direction at a vertex of a closed ring, degrees."""
+    turns = []
+    for a, b, c in zip(ring[-1:] + ring[:-1], ring, ring[1:] + ring[:1]):
+        u, v = (b[0] - a[0], b[1] - a[1]), (c[0] - b[0], c[1] - b[1])
+        turns.append(abs(math.degrees(math.atan2(u[0] * v[1] - u[1] * v[0],
+                                                 u[0] * v[0] + u[1] * v[1]))))
+    return max(turns)
+
+
 def transformation():
     wgs84, national = osr.SpatialReference(), osr.SpatialReference()
     wgs84.ImportFromEPSG(4326)
@@ -89,7 +116,7 @@ def transformation():
     return osr.CoordinateTransformation(wgs84, national), national
 
 
-def write_shoreline(path, ring, srs):
+def write_shoreline(path, ring, srs, name):
     if os.path.exists(path):
         os.remove(path)
     source = ogr.GetDriverByName("GeoJSON").CreateDataSource(path)
@@ -101,7 +128,7 @@ def write_shoreline(path, ring, srs):
     polygon = ogr.Geometry(ogr.wkbPolygon)
     polygon.AddGeometry(outer)
     feature = ogr.Feature(layer.GetLayerDefn())
-    feature.SetField("name", "Balaton (GSHHG 2.3.7, full resolution)")
+    feature.SetField("name", name)
     feature.SetGeometry(polygon)
     layer.CreateFeature(feature)
     source = None
@@ -165,19 +192,29 @@ def write_bed(path, ring, polygon, srs):
 
 
 def main():
-    folder = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
-        os.path.dirname(os.path.abspath(__file__)), "..", "..", "xml_cases", "data")
+    folder = os.path.normpath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), "..", "..", "xml_cases", "data"))
     os.makedirs(folder, exist_ok=True)
     to_national, srs = transformation()
-    ring = [tuple(to_national.TransformPoint(lon, lat)[:2]) for lon, lat in gmt_ring()]
-    polygon = write_shoreline(os.path.join(folder, "lake_balaton_shore.geojson"), ring, srs)
+    gshhg = [tuple(to_national.TransformPoint(lon, lat)[:2]) for lon, lat in gmt_ring()]
+    raw = write_shoreline(os.path.join(folder, "lake_balaton_gshhg.geojson"), gshhg, srs,
+                          "Balaton (GSHHG 2.3.7, full resolution)")
+    ring = gshhg
+    for _ in range(CHAIKIN_PASSES):
+        ring = chaikin(ring)
+    polygon = write_shoreline(os.path.join(folder, "lake_balaton_shore.geojson"), ring, srs,
+                              "Balaton (GSHHG 2.3.7, corners rounded by %d Chaikin passes)" %
+                              CHAIKIN_PASSES)
     columns, rows, deep, mean, deepest = write_bed(os.path.join(folder, "lake_balaton_bed.tif"),
                                                    ring, polygon, srs)
-    print("wrote %s: lake_balaton_shore.geojson (%d vertices, %.1f km^2, shore %.1f km), "
-          "lake_balaton_bed.tif (%d x %d cells of %g m; D_DEEP %.3f m, mean depth %.3f m, "
-          "deepest cell %.3f m)" % (folder, len(ring), polygon.GetArea() / 1e6,
-                                    polygon.Boundary().Length() / 1e3, columns, rows, CELL,
-                                    deep, mean, deepest))
+    print("wrote %s:" % folder)
+    for name, shape, vertices in (("lake_balaton_gshhg.geojson", raw, gshhg),
+                                  ("lake_balaton_shore.geojson", polygon, ring)):
+        print("  %s: %d vertices, largest turn %.1f degrees, %.2f km^2, shore %.1f km" %
+              (name, len(vertices), largest_turn(vertices), shape.GetArea() / 1e6,
+               shape.Boundary().Length() / 1e3))
+    print("  lake_balaton_bed.tif: %d x %d cells of %g m; D_DEEP %.3f m, mean depth %.3f m, "
+          "deepest cell %.3f m" % (columns, rows, CELL, deep, mean, deepest))
 
 
 if __name__ == "__main__":

@@ -14,6 +14,16 @@ const char* const shape_names[] = {"box", "ellipse", "polygon", "region"};
 
 std::string axis_name(int d) { return std::string(1, "xyz"[d]); }
 
+const char* shape_element_name(Shape::Kind kind) {
+  switch (kind) {
+    case Shape::Kind::Box: return "box";
+    case Shape::Kind::Ellipse: return "ellipse";
+    case Shape::Kind::Polygon: return "polygon";
+    case Shape::Kind::Region: return "region";
+  }
+  return "shape";
+}
+
 }  // namespace
 
 std::optional<Shape> read_shape(const Element* owner, CaseContext& context, const Model& model) {
@@ -74,6 +84,7 @@ void read_particle_sets(const Element* root, CaseContext& context, Model& model)
     // A value in error stays 0 (spacing), which later checks read as "unknown, say no more".
     if (const auto spacing = context.number(element, "spacing")) set.spacing = *spacing;
     if (const auto jitter = context.number(element, "jitter")) set.jitter = *jitter;
+    if (const auto clearance = context.number(element, "clearance")) set.clearance = *clearance;
     if (const auto seed = context.integer(element, "seed")) {
       if (*seed > 4294967295LL)
         context.error_at_attribute(element, "seed", "attribute 'seed' of <particles> must be below 2^32");
@@ -81,6 +92,11 @@ void read_particle_sets(const Element* root, CaseContext& context, Model& model)
         set.jitter_seed = static_cast<unsigned>(*seed);
     }
     const std::optional<Shape> shape = read_shape(element, context, model);
+    if (shape && set.clearance > 0 && shape->kind != Shape::Kind::Polygon)
+      context.error_at_attribute(element, "clearance",
+                                 "attribute 'clearance' of <particles> applies to a <polygon> shape "
+                                 "only (set '" + set.name + "' fills a <" +
+                                     shape_element_name(shape->kind) + ">)");
     if (shape) {
       set.shape = *shape;
       Vector3 lower, upper;

@@ -220,7 +220,11 @@ std::vector<ElementSchema> make_elements() {
         optional("jitter", T::Number, "0",
                  "Random displacement of each coordinate, at most jitter*dx (0 <= jitter < 0.5).",
                  Bound::BelowHalf),
-        optional("seed", T::Integer, "1", "Seed of the jitter's random numbers.", Bound::NonNegative)}},
+        optional("seed", T::Integer, "1", "Seed of the jitter's random numbers.", Bound::NonNegative),
+        optional("clearance", T::Number, "0",
+                 "Polygon shapes: lattice points nearer than this to an edge (the shore, an "
+                 "island) are left out (0: none).",
+                 Bound::NonNegative)}},
 
       {"box", shape_parents("box"), Occurs::Optional, "shape", Content::Empty,
        "An axis-aligned box (an interval in 1D).",

@@ -4,11 +4,13 @@
 #include "seiche/particles/lattice.hpp"
 
 #include "seiche/core/polygon_rings.hpp"
+#include "polygon_index.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <utility>
@@ -192,6 +194,28 @@ std::size_t saturated(double count) {
   return static_cast<std::size_t>(count);
 }
 
+/// Leaves out the lattice points nearer than ParticleSet::clearance to a polygon's edges (its
+/// outer ring and its holes); keeps every point when the clearance is 0 or the shape is no polygon.
+class ClearanceTest {
+ public:
+  explicit ClearanceTest(const ParticleSet& set) : clearance_(set.clearance) {
+    if (clearance_ > 0 && set.shape.kind == Shape::Kind::Polygon) {
+      index_ = std::make_unique<walls::PolygonIndex>(set.shape);
+      index_->fit(clearance_);
+    }
+  }
+  bool keeps(double x, double y) const {
+    if (!index_) return true;
+    const double point[2] = {x, y};
+    return !index_->any_within(-1, point, clearance_);
+  }
+  bool filters() const { return index_ != nullptr; }
+
+ private:
+  double clearance_;
+  std::unique_ptr<walls::PolygonIndex> index_;
+};
+
 bool usable(const ParticleSet& set, int dimension) {
   return set.spacing > 0 && std::isfinite(set.spacing) && dimension >= 1 && dimension <= 3 &&
          !(set.shape.kind == Shape::Kind::Polygon && (dimension != 2 || set.shape.vertices.size() < 3));
@@ -220,11 +244,18 @@ std::size_t lattice_point_count(const ParticleSet& set, int dimension,
     }
     if (rows > 1e7) return saturated(shape_measure(set, dimension, lattice) / lattice_cell_measure(set, dimension));
   }
+  const ClearanceTest clearance(set);
   double total = 0;
   for_each_row(lattice, [&](long long row, double y, double z) {
+    const double offset = lattice.row_offset(row);
     for (const Interval& interval : row_intervals(set.shape, dimension, lattice, y, z)) {
       const auto [begin, end] = columns_in(lattice, row, interval);
-      total += static_cast<double>(end - begin);
+      if (!clearance.filters()) {
+        total += static_cast<double>(end - begin);
+        continue;
+      }
+      for (long long k = begin; k < end; ++k)
+        total += clearance.keeps(lattice.lower[0] + (static_cast<double>(k) + offset) * lattice.spacing[0], y);
     }
   });
   return saturated(total);
@@ -267,12 +298,15 @@ std::vector<LatticePoint> lattice_positions(const ParticleSet& set, int dimensio
   if (!usable(set, dimension)) return points;
   const Lattice lattice = make_lattice(set, dimension, domain_lower, domain_upper);
   points.reserve(lattice_point_count(set, dimension, domain_lower, domain_upper));
+  const ClearanceTest clearance(set);
   for_each_row(lattice, [&](long long row, double y, double z) {
     const double offset = lattice.row_offset(row);
     for (const Interval& interval : row_intervals(set.shape, dimension, lattice, y, z)) {
       const auto [begin, end] = columns_in(lattice, row, interval);
-      for (long long k = begin; k < end; ++k)
-        points.push_back({lattice.lower[0] + (static_cast<double>(k) + offset) * lattice.spacing[0], y, z});
+      for (long long k = begin; k < end; ++k) {
+        const double x = lattice.lower[0] + (static_cast<double>(k) + offset) * lattice.spacing[0];
+        if (clearance.keeps(x, y)) points.push_back({x, y, z});
+      }
     }
   });
   if (set.jitter > 0) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -206,6 +207,47 @@ TEST(LatticePolygon, WithHolesFillsTheWaterOnlyCountedAgainstWindingNumbers) {
   for (const LatticePoint& point : lattice_positions(set, 2, wide_lower, wide_upper)) {
     EXPECT_TRUE(in_water(point[0], point[1])) << point[0] << ", " << point[1];
   }
+}
+
+double distance_to_segment(const std::array<double, 2>& a, const std::array<double, 2>& b,
+                           double x, double y) {
+  const double ex = b[0] - a[0], ey = b[1] - a[1];
+  const double t = std::clamp(((x - a[0]) * ex + (y - a[1]) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+  return std::hypot(x - a[0] - t * ex, y - a[1] - t * ey);
+}
+
+double distance_to_rings(const Shape& shape, double x, double y) {
+  double nearest = INFINITY;
+  std::vector<std::vector<std::array<double, 2>>> rings{{}};
+  for (const auto& vertex : shape.vertices) rings[0].push_back({vertex[0], vertex[1]});
+  for (const auto& hole : shape.holes) {
+    rings.emplace_back();
+    for (const auto& vertex : hole) rings.back().push_back({vertex[0], vertex[1]});
+  }
+  for (const auto& ring : rings)
+    for (std::size_t k = 0; k < ring.size(); ++k)
+      nearest = std::min(nearest, distance_to_segment(ring[k], ring[(k + 1) % ring.size()], x, y));
+  return nearest;
+}
+
+TEST(LatticePolygon, ClearanceLeavesOutExactlyThePointsNearAnEdgeCountedByBruteForce) {
+  ParticleSet set;
+  set.spacing = 0.37;
+  set.shape.kind = Shape::Kind::Polygon;
+  set.shape.vertices = {{0, 0}, {9.9, 0.2}, {9.9, 4.3}, {4.2, 4.3}, {4.2, 10.1}, {0, 10.1}};
+  set.shape.holes = {{{1, 1}, {1, 3.05}, {3.11, 3.05}, {3.11, 1}}};
+  const auto all = lattice_positions(set, 2, wide_lower, wide_upper);
+  set.clearance = 0.3 * set.spacing;
+  const auto kept = lattice_positions(set, 2, wide_lower, wide_upper);
+  std::size_t expected = 0;
+  for (const LatticePoint& point : all)
+    if (distance_to_rings(set.shape, point[0], point[1]) >= set.clearance) ++expected;
+  EXPECT_LT(expected, all.size());  // the shape's edges cut the lattice near some points
+  EXPECT_EQ(kept.size(), expected);
+  EXPECT_EQ(lattice_point_count(set, 2, wide_lower, wide_upper), expected);
+  for (const LatticePoint& point : kept)
+    EXPECT_GE(distance_to_rings(set.shape, point[0], point[1]), set.clearance)
+        << point[0] << ", " << point[1];
 }
 
 TEST(LatticeRegion, YieldsEveryCandidateOfTheDomainBox) {

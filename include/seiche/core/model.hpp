@@ -128,6 +128,9 @@ struct ParticleSet {
   std::string lattice = "square";  ///< "square" or "hexagonal" (2D)
   double jitter = 0.0;             ///< random displacement, a fraction of spacing (0: none)
   unsigned jitter_seed = 1;
+  /// Polygon shapes: lattice points nearer than this to an edge (the shore or an island's) are
+  /// left out, before the jitter (0: none).
+  double clearance = 0.0;
   std::vector<Equation> initial_values;  ///< pointwise, in order: field = expression of x and params
   SourceLocation where;
 };

@@ -14,6 +14,10 @@
 /// - Box, Ellipse (ellipsoid in 3D, interval in 1D), Polygon (2D, even-odd rule over the outer
 ///   ring and its holes: inside the outer ring, outside every hole) are filled exactly; a Region shape yields the candidate points of the domain box (its test is a compiled
 ///   expression run later by the simulation code, see expr::compile_model).
+/// A polygon set's clearance (ParticleSet::clearance) leaves out the points nearer than it to an
+/// edge of the outer ring or of a hole: a point a small fraction of dx from a wall has its own
+/// mirror image almost on top of it, and at a corner of the shore the kernel-sum calibration of
+/// the lake model cannot give it a positive area.
 /// Jitter (ParticleSet::jitter, a fraction of dx, below 1/2) then moves every coordinate by a
 /// uniform random amount in [-jitter dx, +jitter dx], reproducibly from ParticleSet::jitter_seed
 /// (a 64-bit Mersenne twister with its own double conversion: the same points on every platform).
