@@ -1,8 +1,15 @@
 <?xml version="1.0"?>
 <!-- shallow_water_1d: shallow-water SPH in a 1D channel on a flat bed (the seed's model), used by
      xml_cases/dam_break_1d.xml (wet on both sides) and dam_break_dry_1d.xml (a dry front).
-     Particles are evenly spaced at dx; a case gives the channel, the particles, the walls and
-     the initial depth (docs/models.md).
+     The case's lattice is evenly spaced at dx; a case gives the channel, the particles, the
+     walls and the initial depth (docs/models.md), and may move the lattice points to a graded
+     layout (the inputs layout and layout_stretch).
+       layout     x -> layout(x), with the particle lengths A scaled by layout_stretch (the
+                  layout's local spacing over dx), after the kernel-sum calibration and M0 have
+                  been taken on the even lattice. With cell_volumes = 1, V = b_target A: each
+                  particle holds the water of its cell; dam_break_1d grades the spacing towards
+                  the dam so that these volumes change smoothly across it (docs/numerics.md,
+                  "Graded start").
        depth      b_i = sum_j V_j (W_ij(R_i) + W_ij(R_j))/2  (seed eq. 9 with the kernel
                   symmetrised as Hernquist & Katz 1989, eq. 2.10); with front = 1 the gather
                   sum_j V_j W_ij(R_i) of seed eq. 9. The symmetrised sum is the depth whose
@@ -50,6 +57,9 @@
     <parameter name="b_min" doc="depth floor, m">1e-6</parameter>
     <parameter name="front" doc="1: the water ends in a dry front (calibrate the interior's kernel sum, volumes hl A, R capped); 0: water on both sides of every particle">0</parameter>
     <parameter name="R_cap" doc="with front = 1: largest support radius over its initial value (the front particles stretch: a cap of 3 floors the front depth at 0.14 hl)">30</parameter>
+    <input name="layout" doc="initial position of the particle at lattice point x (a vector; default: the lattice point)">x</input>
+    <input name="layout_stretch" doc="the layout's local particle spacing over dx at lattice point x (its derivative; default 1)">1</input>
+    <parameter name="cell_volumes" doc="wet (front = 0): 1: V = b_target A, the water of each particle's cell; 0: V = A times the kernel average of b_target">0</parameter>
     <input name="initial_depth" doc="the depth at t = 0 as a function of x, m (no default: every case sets it)"/>
   </parameters>
   <sph kernel="wendland_c2" radius="R" volume="A" pair="i" velocity="v" fluid_volume="V"/>
@@ -76,14 +86,19 @@
   <initial field="R">2*hdx*A</initial>
   <initialise>
     <!-- Kernel-sum bias (docs/numerics.md, trap 2): scale the particle lengths so that their
-         kernel sum is 1 (sum_j A_j W_ij = 1), with R = 2 hdx A kept consistent.
-         Wet (front = 0): the volumes are then V_i = A_i <b>_i, <b>_i = sum_j A_j b_j W_ij the
-         kernel average of the prescribed depth: the summation returns the prescribed depth
-         wherever it is uniform, and a step is given as the smooth profile the particles can
-         represent. (Rescaling V until the summation returns the step itself deconvolves the
-         jump: the volumes oscillate. Volumes that jump with the depth, V = b A, leave a dip at
-         the dam position in the middle state (trap 5): 9 % deep at N = 100; the kernel
-         average makes it 6 %.)
+         kernel sum is 1 (sum_j A_j W_ij = 1), with R = 2 hdx A kept consistent. This and M0
+         are taken on the case's even lattice, before the layout moves the points: on a graded
+         layout the kernel sums are not uniform (the largest -sum_j A_j r_ij . gradW_ij is 1.003
+         where the spacing changes, against 0.985 on the even lattice, and would make every wave
+         0.9 % slow).
+         Wet (front = 0) with cell_volumes = 0: the volumes are then V_i = A_i <b>_i, <b>_i = sum_j
+         A_j b_j W_ij the kernel average of the prescribed depth: the summation returns the
+         prescribed depth wherever it is uniform, and a step is given as the smooth profile the
+         particles can represent. (Rescaling V until the summation returns the step itself
+         deconvolves the jump: the volumes oscillate. Volumes that jump with the depth, V = b A,
+         leave a dip at the dam position in the middle state (trap 5): 9 % deep at N = 100; the
+         kernel average makes it 6 %.) With cell_volumes = 1, V = b_target A: on a layout graded so
+         that b_target A changes smoothly across the step there is no jump to smooth.
          Dry front (front = 1): the kernel sum is made 1 in the column's interior (its largest
          value: at the front edge the kernel is cut off, and the edge must stay an edge); then
          V = b A. -->
@@ -93,22 +108,31 @@
       <equation field="R">2*hdx*A</equation>
       <until><![CDATA[ front ? abs(max_all(S) - 1) < 1e-12 : max_all(abs(S - 1)) < 1e-12 ]]></until>
     </group>
-    <group name="volumes">
-      <equation field="V">front ? b_target*A : A*sum(A_j*b_target_j*W(R_i))</equation>
-      <equation field="R0">R</equation>
+    <group name="lattice">
       <!-- M0 = -sum_j A_j r_ij . gradW_ij: the factor by which the SPH gradient of a linear
            field is short on the calibrated lattice (Bonet & Lok 1999, in 1D); one number
            for the run (the largest: with a front the edge's kernel is cut off). -->
       <equation field="M0">max_all(-sum(A_j*dot(gradW(R_i), r_ij)))</equation>
     </group>
+    <group name="layout">
+      <equation field="A">A*layout_stretch</equation>
+      <equation field="x">layout</equation>
+      <equation field="R">2*hdx*A</equation>
+    </group>
+    <group name="volumes">
+      <equation field="b_target">initial_depth</equation>
+      <equation field="b">b_target</equation>
+      <equation field="V">(front + cell_volumes) ? b_target*A : A*sum(A_j*b_target_j*W(R_i))</equation>
+      <equation field="R0">R</equation>
+    </group>
   </initialise>
   <equations>
     <!-- Depth by summation and support radius R = 2 hdx V/b (capped with a front), iterated
          together (seed eqs 9-10). Wet, the symmetrised sum (header): b_i then depends on the
-         neighbours' R_j too, and where the volumes jump a hundredfold the fixed point is
-         reached more slowly (at 1 m | 0.01 m most steps use all 12 iterations; at 1 m | 0.5 m
-         none). With a front the gather sum: the front particles' supports (up to R_cap R0)
-         would reach deep into the column. -->
+         neighbours' R_j too, and at strong ratios the fixed point is reached slowly (at
+         1 m | 0.01 m every step of dam_break_1d uses all 12 iterations, and 40 change its L1 by
+         0.2 %; at 1 m | 0.5 m none). With a front the gather sum: the front particles' supports
+         (up to R_cap R0) would reach deep into the column. -->
     <group name="depth" max_iterations="12">
       <equation field="b">max(front ? sum(V_j*W(R_i)) : sum(V_j*0.5*(W(R_i) + W(R_j))), b_min)</equation>
       <equation field="A">V/b</equation>
