@@ -6,8 +6,9 @@ against bench/pysph/results.csv.
 
 Seiche runs `dam_break_1d.xml --set hl=10 --set hr=5 --set x0=1000 --set L=2000 --set t_end=50
 --set dx=L/N --set hdx=1.5 --set frames=5` (docs/pysph.md, "Running Seiche's dam_break_1d to
-match": N = 150 ... 2400 evenly spaced against PySPH's 1500/dx1 + 1 equal-mass particles), its own
-cfl, on 1 thread (PySPH's runs are serial) and on 2. Timing: the whole process (start-up, compile,
+match": N = 150 ... 2400 particles, the case's graded start unless --set gives the even lattice,
+against PySPH's 1500/dx1 + 1 equal-mass particles), its own cfl, on 1 thread (PySPH's runs are
+serial) and on 2. Timing: the whole process (start-up, compile,
 output, checkpoint), median of --repeat runs; PySPH's figure is its own "Run took" (setup and code
 generation excluded), from results.csv. Score: mean depth error = (1/2000) integral over
 [0, 2000] of |b~ - h_exact| (bench/pysph/depth_error.py, the very function score.py calls), b~ the
@@ -21,7 +22,10 @@ Writes into OUT (default out/bench/pysph_side_by_side): seiche_vs_pysph.csv, sid
 seiche_vs_pysph_error_vs_time.png.
 
 Usage: run_pysph_side_by_side.py [--seiche PATH] [--out DIR] [--repeat 3] [--threads 1,2]
-                                 [--sizes 150,...,19200] [--pysph-results CSV] [--tiny]
+                                 [--sizes 150,...,19200] [--pysph-results CSV]
+                                 [--set KEY=VALUE ...] [--tiny]
+  --set KEY=VALUE is passed to every Seiche run (repeatable); the even lattice:
+  --set layout=x --set layout_stretch=1 --set cell_volumes=0
 """
 
 import argparse
@@ -65,7 +69,7 @@ def read_earlier_seiche_rows(path):
 
 def run_seiche_point(options, particles, threads):
     folder = options.out / ("N_%d_threads_%d" % (particles, threads))
-    settings = dict(PROBLEM, dx="L/%d" % particles)
+    settings = {**PROBLEM, "dx": "L/%d" % particles, **options.settings}
     load = sr.load_average()
     runs = sr.repeated_runs(options.seiche, options.case_dir / "dam_break_1d.xml", folder, settings,
                             options.repeat, threads, single_run_above_s=options.single_run_above)
@@ -200,8 +204,16 @@ def parse_options():
     parser.add_argument("--case-dir", type=Path, default=sr.REPOSITORY / "xml_cases")
     parser.add_argument("--add-seiche-rows", type=Path, default=None, metavar="CSV",
                         help="also list the Seiche rows of an earlier seiche_vs_pysph.csv")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", dest="sets",
+                        help="pass --set KEY=VALUE to every Seiche run (repeatable)")
     parser.add_argument("--tiny", action="store_true", help="smoke mode: N = 150, 1 thread, one run")
     options = parser.parse_args()
+    options.settings = {}
+    for item in options.sets:
+        key, equals, value = item.partition("=")
+        if not equals or not key:
+            parser.error("--set %s: expected KEY=VALUE" % item)
+        options.settings[key] = value
     if options.tiny:
         options.sizes, options.threads, options.repeat = "150", "1", 1
     options.seiche = (options.seiche or sr.default_seiche()).resolve()
