@@ -16,7 +16,7 @@
   <parameters>
     <parameter name="wind" doc="wind speed 10 m above the surface, m/s">12</parameter>
     <parameter name="wind_from" doc="the direction the wind blows from, degrees clockwise from north (225: south-west)">225</parameter>
-    <parameter name="seiche_period" doc="period of the lake's longitudinal seiche (fundamental mode) on this bed, s (docs/real-lakes.md, 'Lake Balaton')">27600</parameter>
+    <parameter name="seiche_period" doc="period of the lake's longitudinal seiche (fundamental mode) on this bed, s: 9.64 h, measured in the grid reference (docs/real-lakes.md, 'Lake Balaton')">34700</parameter>
     <set name="dx">100</set>  <!-- about 55,800 particles -->
     <set name="bed">bed_map(x)</set>
     <set name="wx">-wind*sin(wind_from*atan(1)/45)</set>

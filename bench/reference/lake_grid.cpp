@@ -171,6 +171,26 @@ std::vector<LakeFields> run_lake_snapshots(const LakeSetup& setup) {
       }
     return fields;
   };
+  // The probes' cells; a probe outside the water is an error.
+  std::vector<std::size_t> probe_cells;
+  for (const auto& [x, y] : setup.probe_points) {
+    const int i = static_cast<int>(std::floor((x - grid.origin_x) / dx));
+    const int j = static_cast<int>(std::floor((y - grid.origin_y) / dx));
+    if (!wet(i, j))
+      throw std::runtime_error("probe point (" + std::to_string(x) + ", " + std::to_string(y) +
+                               ") is not in a wet cell");
+    probe_cells.push_back(grid.index(i, j));
+  }
+  double next_probe = 0.0;
+  auto record_probes = [&](double time) {
+    if (probe_cells.empty() || time < next_probe) return;
+    out.probes.times.push_back(time);
+    out.probes.eta.emplace_back();
+    for (std::size_t c : probe_cells) out.probes.eta.back().push_back(out.eta[c]);
+    if (setup.probe_interval > 0)
+      while (next_probe <= time) next_probe += setup.probe_interval;
+  };
+  record_probes(0.0);
   std::size_t next_snapshot = 0;
   double time = 0.0;
   while (time < setup.end_time) {
@@ -257,6 +277,7 @@ std::vector<LakeFields> run_lake_snapshots(const LakeSetup& setup) {
     v.swap(v_next);
     time = lands ? stop : time + dt;
     ++out.steps;
+    record_probes(time);
     if (lands && next_snapshot < setup.snapshot_times.size() && stop < setup.end_time) {
       snapshots.push_back(snapshot(time));
       ++next_snapshot;

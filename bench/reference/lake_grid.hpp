@@ -46,6 +46,16 @@ struct LakeSetup {
   /// Times (s, increasing, up to end_time) at which run_lake_snapshots returns the fields; the
   /// steps are shortened to land on them.
   std::vector<double> snapshot_times;
+  /// Points (x, y) whose surface eta (of the wet cell holding each) is recorded at t = 0 and
+  /// then after the first step at or past each multiple of probe_interval (0: every step).
+  std::vector<std::pair<double, double>> probe_points;
+  double probe_interval = 0.0;
+};
+
+/// \brief The surface at the probe points: times[k] and eta[k][p] for point p.
+struct LakeProbes {
+  std::vector<double> times;
+  std::vector<std::vector<double>> eta;
 };
 
 /// \brief Wind coefficient k_v of docs/numerics.md (Dean & Dalrymple): 1.2e-6 below 5.6 m/s, else
@@ -64,6 +74,7 @@ struct LakeFields {
   long steps = 0;
   double initial_volume = 0.0;
   double final_volume = 0.0;
+  LakeProbes probes;  ///< up to this snapshot's time (setup.probe_points)
 };
 
 /// \brief Still water (eta = 0) at t = 0, run to setup.end_time. For LakeBed::Files the lake is

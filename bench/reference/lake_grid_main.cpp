@@ -6,6 +6,9 @@
 //     --wind-file WIND.csv [--wind-time time] [--wind-start ISO8601]
 //     (--wind-u U --wind-v V | --wind-speed SPEED --wind-direction DIRECTION)
 //   --snapshots T1,T2,...: also DIR/snapshots.csv (t, max_speed, psi_min, psi_max at each)
+//   --probes "X1,Y1;X2,Y2" [--probe-every S]: also DIR/probes.csv (t, point, eta: the surface of
+//     the wet cell holding each point, at t = 0 and after the first step past every S seconds;
+//     S = 0, the default: every step)
 // writes DIR/fields.csv (x,y,z,b,eta,vx,vy,psi per wet cell) and DIR/summary.csv.
 #include <algorithm>
 #include <cmath>
@@ -44,6 +47,31 @@ bool write_snapshots(const std::string& out_dir, const seiche::reference::LakeSe
     std::fprintf(file, "%.10g,%.8g,%.8g,%.8g\n", fields.time, summary.max_speed, summary.psi_min,
                  summary.psi_max);
   }
+  return std::fclose(file) == 0;
+}
+
+/// "X1,Y1;X2,Y2" as points; throws std::invalid_argument when a point is not two numbers.
+std::vector<std::pair<double, double>> points_of(const std::string& list) {
+  std::vector<std::pair<double, double>> points;
+  std::size_t begin = 0;
+  while (begin <= list.size()) {
+    const std::size_t end = std::min(list.find(';', begin), list.size());
+    const std::vector<double> xy = numbers_of(list.substr(begin, end - begin));
+    if (xy.size() != 2) throw std::invalid_argument("a probe point needs x,y");
+    points.emplace_back(xy[0], xy[1]);
+    begin = end + 1;
+  }
+  return points;
+}
+
+/// DIR/probes.csv: one row per probe point per recorded time; false when it cannot be written.
+bool write_probes(const std::string& out_dir, const seiche::reference::LakeProbes& probes) {
+  FILE* file = std::fopen((out_dir + "/probes.csv").c_str(), "w");
+  if (!file) return false;
+  std::fprintf(file, "t,point,eta\n");
+  for (std::size_t k = 0; k < probes.times.size(); ++k)
+    for (std::size_t p = 0; p < probes.eta[k].size(); ++p)
+      std::fprintf(file, "%.10g,%zu,%.10g\n", probes.times[k], p, probes.eta[k][p]);
   return std::fclose(file) == 0;
 }
 
@@ -114,6 +142,10 @@ int main(int argc, char** argv) {
         wind.direction_column = value;
       else if (name == "--snapshots")
         setup.snapshot_times = numbers_of(value);
+      else if (name == "--probes")
+        setup.probe_points = points_of(value);
+      else if (name == "--probe-every")
+        setup.probe_interval = std::stod(value);
       else {
         std::fprintf(stderr, "lake_grid: unknown option %s\n", name.c_str());
         return 2;
@@ -163,6 +195,10 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(out_dir);
   if (!setup.snapshot_times.empty() && !write_snapshots(out_dir, setup, snapshots)) {
     std::fprintf(stderr, "lake_grid: cannot write %s/snapshots.csv\n", out_dir.c_str());
+    return 1;
+  }
+  if (!setup.probe_points.empty() && !write_probes(out_dir, fields.probes)) {
+    std::fprintf(stderr, "lake_grid: cannot write %s/probes.csv\n", out_dir.c_str());
     return 1;
   }
   FILE* file = std::fopen((out_dir + "/fields.csv").c_str(), "w");

@@ -47,6 +47,14 @@ if(SEICHE_BUILD_BENCH)
   target_compile_definitions(swe_lake_island_test PRIVATE SEICHE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(swe_lake_island_test seiche)
 
+  # lake_balaton: a real shoreline (GSHHG) and a synthetic raster bed, against the grid reference.
+  seiche_add_test(swe_lake_balaton_test
+    SOURCES lake_balaton_test.cpp lake_measures.cpp lake_grid_figures.cpp
+    LIBS seiche_swe_test_run seiche_test_support seiche_reference_lake seiche_gis
+    LABELS long)
+  target_compile_definitions(swe_lake_balaton_test PRIVATE SEICHE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(swe_lake_balaton_test seiche)
+
   # lake_wind_reversal: a wind series that reverses, against the grid reference on the same CSV.
   seiche_add_test(swe_lake_wind_series_test
     SOURCES lake_wind_series_test.cpp lake_measures.cpp lake_grid_figures.cpp
