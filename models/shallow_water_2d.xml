@@ -4,8 +4,10 @@
      geometry (domain, particles on a lattice of spacing dx, walls), the bed and the parameters
      it changes (docs/models.md).
        depth       b_i = sum_j V_j W_ij + sum_j (z_j - z_i) A_j W_ij   (Xia et al. 2013; z up)
-       radius      R_i = R0 sqrt(nd0_i / nd_i), nd_i = sum_j W_ij the number density, iterated
-                   with b, between R0 and R_cap R0 (Hopkins 2013: with unequal particle volumes R
+       radius      R_i = R0 sqrt(nd0_i / nd_i), nd_i = sum_j W_ij the number density of the
+                   step's depth pass, for the next step (the fixed point R = f(nd(R)) is approached
+                   one step at a time: one depth pass a step), between R0 and R_cap R0
+                   (Hopkins 2013: with unequal particle volumes R
                    must follow the spacing of the neighbours, not the particle's own area V_i / b_i;
                    never below R0, which keeps the start's time step: in a dense patch a larger R
                    only means more neighbours)
@@ -37,8 +39,8 @@
      surface error b (S - 1) of the kernel sum S_i = sum_j A_j W_ij (areas, depths and radii held,
      the neighbour's kernel taken at R_i; docs/validation.md, "Lake model"): conservative over
      any bed, it cannot feed a disturbance where the depth changes between neighbours. The
-     calibrated start has S = 1, so the lake at rest feels none of it, while a disordered
-     neighbourhood is pushed back to order.
+     calibrated start has S = 1, so the lake at rest
+     feels none of it, while a disordered neighbourhood is pushed back to order.
      Still water at t = 0; the wind, 10 m above the surface, is constant after a linear ramp. -->
 <model dimension="2" doc="depth-averaged shallow-water SPH for wind-driven lakes with solid walls">
   <parameters>
@@ -91,6 +93,7 @@
     <field name="V" doc="water volume of the particle, m^3"/>
     <field name="A" doc="plan area V/b, m^2"/>
     <field name="R" doc="support radius, m"/>
+    <field name="wave_speed" doc="shallow-water wave speed sqrt(g b), m/s"/>
     <field name="R0" doc="initial support radius 2 hdx dx, m"/>
     <field name="A0" doc="calibrated initial plan area, m^2"/>
     <field name="S" doc="kernel sum of the plan areas (1 after calibration)"/>
@@ -150,17 +153,17 @@
       <equation field="tau_x">wind_stress.x</equation>
       <equation field="tau_y">wind_stress.y</equation>
     </group>
-    <!-- Depth by summation with the bed correction, and R = R0 sqrt(nd0/nd) between R0 and a
-         cap, iterated together (seed eqs 9-10). -->
-    <group name="depth" max_iterations="3">
+    <!-- Depth by summation with the bed correction (seed eq. 9), and the number density that
+         sets the next step's radius (in the group move). -->
+    <group name="depth">
       <equation field="nd">sum(W(R_i))</equation>
       <equation field="b">max(sum(V_j*W(R_i)) + sum((z_j - z_i + dot(vec(tau_x_j, tau_y_j), image_offset_j)/(g*b_j))*A_j*W(R_i)), b_min)</equation>
       <equation field="A">V/b</equation>
-      <equation field="R">min(max(R0*sqrt(nd0/nd), R0), R_cap*R0)</equation>
       <!-- eta here, not in slopes: every pair sum of slopes reads eta_j, so computing it there
            would split that group into two pair passes. -->
       <equation field="eta">b + z</equation>
-      <until><![CDATA[ max_all(abs(R - previous(R))/R) < 1e-4 ]]></until>
+      <!-- Once per particle: the viscosity reads it at i and j in every pair. -->
+      <equation field="wave_speed">sqrt(g*b)</equation>
     </group>
     <!-- The free-surface gradient, kernel-gradient corrected (Bonet & Lok 1999):
          M^-1 sum_j A_j (eta_j - eta_i) gradW_ij with M = -sum_j A_j gradW_ij (x) r_ij, written
@@ -179,25 +182,28 @@
          repulsion (against the particle's own wall image only within its start distance image0);
          the wind; the viscosity, on the jump less the MUSCL half-slopes r_ij . gv r_ij.
          The viscosity is that of dam_break_1d.xml (alpha c_ij h_ij (V_j / b_ij) mu_ij gradW_ij
-         on the MUSCL-reconstructed jump). -->
+         on the MUSCL-reconstructed jump, c_ij = (c_i + c_j)/2, h_ij = (R_i + R_j)/4,
+         b_ij = (b_i + b_j)/2). The ordering term and the viscosity are both a scalar of the pair
+         times gradW_ij, so they are one sum; their constant factors are gathered (V_j / b_ij c_ij h_ij
+         = 0.25 V_j (c_i + c_j)(R_i + R_j) / (b_i + b_j)) so that a pair does the fewest
+         operations. -->
     <group name="momentum">
       <equation field="v"><![CDATA[
         (v + dt*(
             -g*grad_eta
-            - beta*g*sum(A_j*(b_i*(S_i - 1) + b_j^2/b_i*(S_j - 1))*gradW(R_i))
-            + repulsion*g*sum(V_j/(0.5*(V_i + V_j))*0.5*(b_i + b_j)/sqrt(0.5*(A_i + A_j))
+            + repulsion*g*sum(V_j*(b_i + b_j)/((V_i + V_j)*sqrt(0.5*(A_i + A_j)))
                               *max(1 - norm(r_ij)/(image0_i > 0 && own_image_ij
                                                    ? min(image0_i, core*sqrt(0.5*(A_i + A_j)))
                                                    : core*sqrt(0.5*(A_i + A_j))), 0)^2
-                              *r_ij/(norm(r_ij) + 1e-9))
+                              /(norm(r_ij) + 1e-9)*r_ij)
             + vec(tau_x, tau_y)/b
-            + dissipation*alpha*sum(
-                V_j/(0.5*(b_i + b_j))*0.5*(sqrt(g*b_i) + sqrt(g*b_j))*0.25*(R_i + R_j)
-                *min(dot(v_i - v_j, r_ij)
-                     - muscl*0.5*(minmod(dot(r_ij, dot(gv_i, r_ij)), dot(v_i - v_j, r_ij))
-                                  + minmod(dot(r_ij, dot(gv_j, r_ij)), dot(v_i - v_j, r_ij))), 0)
-                /(dot(r_ij, r_ij) + 0.000625*(R_i + R_j)^2)
-                *gradW(R_i))))
+            + sum((-beta*g*A_j*(b_i*(S_i - 1) + b_j^2/b_i*(S_j - 1))
+                   + 0.25*dissipation*alpha*V_j*(wave_speed_i + wave_speed_j)*(R_i + R_j)/(b_i + b_j)
+                     *min(dot(v_i - v_j, r_ij)
+                          - 0.5*muscl*(minmod(dot(r_ij, dot(gv_i, r_ij)), dot(v_i - v_j, r_ij))
+                                       + minmod(dot(r_ij, dot(gv_j, r_ij)), dot(v_i - v_j, r_ij))), 0)
+                     /(dot(r_ij, r_ij) + 0.000625*(R_i + R_j)^2))
+                  *gradW(R_i))))
         /(1 + dt*g*n^2*norm(v)/b^(4/3))
       ]]></equation>
       <!-- Coriolis on the f-plane, dv/dt = -f k x v (Cushman-Roisin & Beckers 2011, sec. 2.3:
@@ -224,7 +230,11 @@
         + conc_source
       ]]></rate>
     </group>
+    <!-- The radius for the next step, R = R0 sqrt(nd0/nd) between R0 and a cap (seed eq. 10 with
+         the number density: docs/numerics.md, "Support radius"), set with the move so that the
+         one neighbour-list refinement the move needs also takes the new radii. -->
     <group name="move">
+      <equation field="R">min(max(R0*sqrt(nd0/nd), R0), R_cap*R0)</equation>
       <rate field="x">v</rate>
     </group>
   </equations>

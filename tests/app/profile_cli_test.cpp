@@ -1,5 +1,5 @@
-// `seiche run --profile` through the binary on thacker_2d (a small 2D case whose depth group is
-// iterated): the table's rows exist, the phases
+// `seiche run --profile` through the binary on thacker_2d (a 2D case whose depth group is
+// iterated, which the lake model's is not): the table's rows exist, the phases
 // and the kinds of work each add up to at most the run's wall time (to the printed rounding),
 // the iterations of the depth group match run.log's summary line, and without --profile only
 // that line is written. No wall-clock figure is asserted.
