@@ -69,6 +69,7 @@
     <parameter name="core" doc="range of the repulsion over the local spacing sqrt((A_i + A_j)/2); below 1, so the start lattice feels none of it">0.5</parameter>
     <parameter name="speed_limit" doc="a depth-averaged speed above this ends the run as a numerical failure (exit code 3): wind-driven currents in these lakes are 0.1-1 m/s, and a run that has left the physics (too long a time step, no dissipation) reaches several m/s">3</parameter>
     <parameter name="beta" doc="kernel-sum regularisation coefficient (0: off; at 1 the ellipse on a 25 %-jittered lattice is unstable at rest)">3</parameter>
+    <parameter name="calibration_cap" doc="most iterations of the kernel-sum calibration at the start (run.log warns when it is reached: the start then has surface errors of max |S - 1| times the depth)">1000</parameter>
     <parameter name="kappa" doc="horizontal diffusivity of the tracer conc, m^2/s (0: the tracer is only carried by the particles)">0</parameter>
     <input name="bed" doc="bed elevation z(x), positive up, m: evaluated at the start and every step (the particles move over the bed); no default: every case sets it"/>
     <parameter name="fetch_limited" doc="1: the wind over the water grows with the fetch, the distance to the shore upwind (an internal boundary layer; docs/forcing.md, Fetch), and (wx, wy) is the 10 m wind over the land upwind; 0: the wind (wx, wy) is the same over the whole lake">0</parameter>
@@ -126,8 +127,9 @@
          spaced, so the areas there range over about 0.5-1.4 dx^2 (the inner lattice: dx^2/1.01);
          the kernel sum would be off by -18 % to +37 % with uniform areas. The slowest parts of
          the iteration are row-by-row patterns of areas next to a wall: next to lake_island's
-         island it takes 450-500 passes, the other lakes fewer than 400. -->
-    <group name="calibrate" max_iterations="3000">
+         island it takes 450-500 passes, the other lakes fewer than 400; lake_balaton's 1200-1300,
+         which sets calibration_cap = 3000. -->
+    <group name="calibrate" max_iterations="calibration_cap">
       <equation field="S">sum(A_j*W(R_i))</equation>
       <equation field="A">A/S</equation>
       <until><![CDATA[ max_all(abs(S - 1)) < 1e-7 ]]></until>

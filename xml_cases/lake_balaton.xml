@@ -23,6 +23,9 @@
     <set name="wy">-wind*cos(wind_from*atan(1)/45)</set>
     <set name="ramp">seiche_period</set>
     <set name="frames">25</set>
+    <!-- The kernel-sum calibration needs 1200-1300 iterations on this shore (the model's default
+         cap is 1000). -->
+    <set name="calibration_cap">3000</set>
   </parameters>
   <raster name="bed_map" file="data/lake_balaton_bed.tif"/>
   <domain lower="512300, 152900" upper="583400, 191500"/>

@@ -156,5 +156,38 @@ TEST(LakeGridWindSeries, SnapshotsAreTheStatesOfRunsThatStopThere) {
   EXPECT_EQ(snapshots[2].time, setup.end_time);
 }
 
+TEST(LakeGridProbes, RecordTheSurfaceOfTheirCellsAtTheAskedIntervals) {
+  // A probe is its cell's eta: at every snapshot its last sample is the snapshot's cell value.
+  LakeSetup setup = coarse(LakeBed::Slope);
+  setup.end_time = 3 * 3600.0;
+  setup.snapshot_times = {3600.0};
+  setup.probe_points = {{330.0, 250.0}, {1420.0, 870.0}};
+  setup.probe_interval = 600.0;
+  const std::vector<LakeFields> snapshots = run_lake_snapshots(setup);
+  ASSERT_EQ(snapshots.size(), 2u);
+  for (const LakeFields& fields : snapshots) {
+    const LakeProbes& probes = fields.probes;
+    ASSERT_FALSE(probes.times.empty());
+    EXPECT_EQ(probes.times.back(), fields.time);  // the snapshot times are multiples of 600 s
+    for (std::size_t p = 0; p < setup.probe_points.size(); ++p) {
+      const auto [x, y] = setup.probe_points[p];
+      const int i = static_cast<int>(std::floor((x - fields.grid.origin_x) / fields.grid.spacing));
+      const int j = static_cast<int>(std::floor((y - fields.grid.origin_y) / fields.grid.spacing));
+      EXPECT_EQ(probes.eta.back()[p], fields.eta[fields.grid.index(i, j)]) << p;
+    }
+  }
+  // t = 0 (still water), then one sample at the first step at or past each 600 s.
+  const LakeProbes& probes = snapshots.back().probes;
+  EXPECT_EQ(probes.times.front(), 0.0);
+  EXPECT_EQ(probes.eta.front(), (std::vector<double>{0.0, 0.0}));
+  EXPECT_EQ(probes.times.size(), 1u + 18u);
+  for (std::size_t k = 1; k < probes.times.size(); ++k) {
+    EXPECT_GE(probes.times[k], 600.0 * static_cast<double>(k) - 1e-9) << k;
+    EXPECT_LT(probes.times[k] - probes.times[k - 1], 1200.0) << k;
+  }
+  setup.probe_points = {{1e6, 0.0}};
+  EXPECT_THROW(run_lake(setup), std::runtime_error);
+}
+
 }  // namespace
 }  // namespace seiche::reference

@@ -42,6 +42,7 @@ import os
 import shutil
 import subprocess
 import sys
+import tempfile
 
 
 def apt_install(*packages):
@@ -68,10 +69,11 @@ def gmt_ring():
     """The lake's shore as (lon, lat) pairs, one closed ring without the repeated vertex."""
     if shutil.which("gmt") is None or not os.path.exists(GSHHG_FILE):
         apt_install("gmt", "gmt-gshhg-full")
-    segments = subprocess.run(["gmt", "coast", "-R" + REGION, "-Df", "-M", "-W", "-A0/2/2"],
-                              check=True, capture_output=True, text=True).stdout
-    joined = subprocess.run(["gmt", "connect", "-T1e-6"], input=segments, check=True,
-                            capture_output=True, text=True).stdout
+    with tempfile.TemporaryDirectory() as scratch:  # GMT leaves a gmt.history where it runs
+        segments = subprocess.run(["gmt", "coast", "-R" + REGION, "-Df", "-M", "-W", "-A0/2/2"],
+                                  check=True, capture_output=True, text=True, cwd=scratch).stdout
+        joined = subprocess.run(["gmt", "connect", "-T1e-6"], input=segments, check=True,
+                                capture_output=True, text=True, cwd=scratch).stdout
     rings, ring = [], []
     for line in joined.splitlines():
         if line.startswith(">"):

@@ -191,4 +191,59 @@ std::vector<Gyre> find_gyres(const GridScalarField& psi, double significance) {
   return gyres;
 }
 
+std::vector<Gyre> find_prominent_gyres(const GridScalarField& psi, double fraction) {
+  const RegularGrid& grid = psi.grid;
+  double largest = 0.0;
+  for (std::size_t c = 0; c < grid.size(); ++c)
+    if (psi.wet[c]) largest = std::max(largest, std::abs(psi.values[c]));
+  std::vector<Gyre> gyres;
+  if (largest == 0.0) return gyres;
+  for (int sign : {+1, -1}) {
+    std::vector<std::size_t> order;
+    for (std::size_t c = 0; c < grid.size(); ++c)
+      if (psi.wet[c] && sign * psi.values[c] > 0) order.push_back(c);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return sign * psi.values[a] > sign * psi.values[b];
+    });
+    // Union-find over the flooded cells; each root holds its region's peak cell and size.
+    constexpr std::size_t kDry = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> parent(grid.size(), kDry), peak(grid.size(), 0), size(grid.size(), 0);
+    auto root = [&](std::size_t c) {
+      while (parent[c] != c) c = parent[c] = parent[parent[c]];
+      return c;
+    };
+    auto keep = [&](std::size_t top, double prominence, std::size_t cells) {
+      if (prominence < fraction * largest) return;
+      const int i = static_cast<int>(top % static_cast<std::size_t>(grid.nx));
+      const int j = static_cast<int>(top / static_cast<std::size_t>(grid.nx));
+      gyres.push_back({sign, psi.values[top], grid.centre_x(i), grid.centre_y(j), cells});
+    };
+    for (std::size_t c : order) {
+      parent[c] = c;
+      peak[c] = c;
+      size[c] = 1;
+      const int i = static_cast<int>(c % static_cast<std::size_t>(grid.nx));
+      const int j = static_cast<int>(c / static_cast<std::size_t>(grid.nx));
+      for (const auto& face : kFaces) {
+        const int ni = i + face.di, nj = j + face.dj;
+        if (ni < 0 || nj < 0 || ni >= grid.nx || nj >= grid.ny) continue;
+        const std::size_t n = grid.index(ni, nj);
+        if (parent[n] == kDry) continue;
+        std::size_t a = root(c), b = root(n);
+        if (a == b) continue;
+        if (sign * psi.values[peak[a]] < sign * psi.values[peak[b]]) std::swap(a, b);
+        keep(peak[b], sign * (psi.values[peak[b]] - psi.values[c]), size[b]);  // b ends here
+        parent[b] = a;
+        size[a] += size[b];
+      }
+    }
+    for (std::size_t c : order)
+      if (root(c) == c) keep(peak[c], sign * psi.values[peak[c]], size[c]);
+  }
+  std::sort(gyres.begin(), gyres.end(), [](const Gyre& a, const Gyre& b) {
+    return std::abs(a.extremum) > std::abs(b.extremum);
+  });
+  return gyres;
+}
+
 }  // namespace seiche::test_support

@@ -105,4 +105,13 @@ struct Gyre {
 /// largest first). Empty when psi vanishes.
 std::vector<Gyre> find_gyres(const GridScalarField& psi, double significance = 0.2);
 
+/// \brief The gyres of psi by topographic prominence, which does not depend on how high the
+/// saddle between two gyres happens to lie: for each sign, the wet cells are flooded from the
+/// largest sign * psi down to 0 (4-neighbour union-find); where two flooded regions meet, the
+/// one with the lower peak ends there, its prominence its peak less that level; a region that
+/// reaches psi = 0 without meeting a higher one has its peak as prominence. A gyre is a peak
+/// whose prominence is at least `fraction` of max |psi|. Gyre::cells is its region's size when
+/// it ended. Ordered by |extremum|, largest first.
+std::vector<Gyre> find_prominent_gyres(const GridScalarField& psi, double fraction = 0.2);
+
 }  // namespace seiche::test_support

@@ -109,6 +109,28 @@ TEST(MetricGyres, NoFlowHasNoGyreAndWeakEddiesBelowTheThresholdAreIgnored) {
   EXPECT_EQ(find_gyres(flat, 0.05).size(), 2u);
 }
 
+TEST(MetricGyres, ProminenceCountsTwoPeaksWhateverTheHeightOfTheSaddleBetweenThem) {
+  // Two counter-clockwise peaks, 1.0 and 0.6, joined by a ridge at 0.3 (above 20 % of the peak,
+  // so the region rule sees one gyre), a clockwise one of -0.5 apart, and a bump of 0.05 on
+  // the ridge (prominence 0.05: not a gyre).
+  const RegularGrid grid{0.0, 0.0, 1.0, 9, 3};
+  GridScalarField field{grid, std::vector<std::uint8_t>(grid.size(), 1),
+                        std::vector<double>(grid.size(), 0.0), {}};
+  const double row[9] = {1.0, 0.3, 0.35, 0.3, 0.6, 0.0, -0.2, -0.5, -0.2};
+  for (int i = 0; i < 9; ++i) field.values[grid.index(i, 1)] = row[i];
+  EXPECT_EQ(find_gyres(field).size(), 2u);
+  const auto gyres = find_prominent_gyres(field);
+  ASSERT_EQ(gyres.size(), 3u);
+  EXPECT_EQ(gyres[0].sign, +1);
+  EXPECT_DOUBLE_EQ(gyres[0].extremum, 1.0);
+  EXPECT_DOUBLE_EQ(gyres[1].extremum, 0.6);  // prominence 0.6 - 0.3 = 0.3 of the largest
+  EXPECT_EQ(gyres[1].x, grid.centre_x(4));
+  EXPECT_EQ(gyres[2].sign, -1);
+  EXPECT_DOUBLE_EQ(gyres[2].extremum, -0.5);
+  EXPECT_EQ(find_prominent_gyres(field, 0.31).size(), 2u);  // the 0.6 peak's 0.3 is below
+  EXPECT_EQ(find_prominent_gyres(field, 0.04).size(), 4u);  // the bump's 0.05 is above
+}
+
 TEST(MetricShepard, ReproducesConstantsEverywhereAndLinearFieldsAtSymmetricPoints) {
   // Particles on a lattice whose points are the grid's cell corners: each cell centre sees a
   // symmetric neighbourhood, so the normalised weights reproduce linear fields there.

@@ -10,9 +10,11 @@
 // - under the default wind (12 m/s from the south-west), against the grid reference on the same
 //   files: the set-up between the two ends (the case's probe `ends`, 2 km inside each end along
 //   the axis, averaged over the last seiche period), the max speed and the stream function's
-//   extrema within 15 %, the same number of gyres, no particle confined. The linear estimate
+//   extrema within 15 %, the same gyres (by prominence: the same number, each SPH gyre within
+//   3 km of a grid gyre of its sense, extrema within 15 %), no particle confined. The linear estimate
 //   tau L / (rho g h) is printed beside them.
-// Each run's folder gets psi.csv (x, y, psi per wet cell) for scripts/validation/plot_lake_balaton.py.
+// The wind run's folder gets psi.csv (x, y, psi per wet cell), and lake_balaton_grid beside it the
+// grid's psi.csv and probes.csv (t, point, eta), for scripts/validation/plot_lake_balaton.py.
 // Label long: each SPH run takes about 10 minutes on one core.
 #include <gtest/gtest.h>
 
@@ -119,6 +121,16 @@ void write_psi(const test_support::GridScalarField& psi, const std::string& path
   std::fclose(file);
 }
 
+void write_probes(const reference::LakeProbes& probes, const std::string& path) {
+  FILE* file = std::fopen(path.c_str(), "w");
+  ASSERT_NE(file, nullptr) << path;
+  std::fprintf(file, "t,point,eta\n");
+  for (std::size_t k = 0; k < probes.times.size(); ++k)
+    for (std::size_t p = 0; p < probes.eta[k].size(); ++p)
+      std::fprintf(file, "%.10g,%zu,%.10g\n", probes.times[k], p, probes.eta[k][p]);
+  std::fclose(file);
+}
+
 void print(const char* who, const swe_test::LakeFigures& f, double setup) {
   std::printf("  %-5s set-up %.4f m, max speed %.4f m/s, psi in [%.1f, %.1f] m^3/s, %zu gyre(s):",
               who, setup, f.max_speed, f.psi_min, f.psi_max, f.gyres.size());
@@ -175,7 +187,9 @@ TEST(SweLakeBalaton, StaysAtRestOnTheShorelineAndRasterBedAtEveryOutputTimeOver2
   const swe_test::RunResult& run =
       swe_test::run_case_once("lake_balaton", {{"wind", "0"}}, "lake_balaton_rest");
   ASSERT_EQ(run.exit_code, 0) << run.errors;
-  const auto [worst_speed, worst_deviation] = swe_test::expect_at_rest_every_frame(run, 1e-3, 1e-3);
+  // The case's 25 frames (hourly) after the initial one.
+  const auto [worst_speed, worst_deviation] =
+      swe_test::expect_at_rest_every_frame(run, 1e-3, 1e-3, 26);
   expect_no_confinement(run);
   EXPECT_EQ(slurp(run.folder + "/run.log").find("group 'calibrate' hit its iteration cap"),
             std::string::npos);
@@ -226,6 +240,7 @@ TEST(SweLakeBalaton, WindSetUpSpeedAndGyresMatchTheGridReference) {
       std::filesystem::path(run.folder).parent_path().string() + "/lake_balaton_grid";
   std::filesystem::create_directories(grid_folder);
   write_psi(grid.psi, grid_folder + "/psi.csv");
+  write_probes(fields.probes, grid_folder + "/probes.csv");
 
   // Linear set-up (wind stress over the water's weight): tau / rho = k_v |w| w, its component
   // along the axis between the probes, over g h with h = 3.2 m the mean depth.
@@ -242,7 +257,42 @@ TEST(SweLakeBalaton, WindSetUpSpeedAndGyresMatchTheGridReference) {
   print("SPH", sph, sph_setup);
   print("grid", grid, grid_setup_ends);
   expect_within(sph_setup, grid_setup_ends, 0.15, "set-up between the ends");
-  EXPECT_EQ(sph.gyres.size(), grid.gyres.size());
+  // Gyres by prominence (test_support::find_prominent_gyres): along this chain of basins the
+  // saddles between neighbouring gyres lie near 20 % of max |psi|, where the region rule of the
+  // other lakes (sph.gyres) merges or splits them with the last digit of psi.
+  const auto sph_gyres = test_support::find_prominent_gyres(sph.psi, 0.2);
+  const auto grid_gyres = test_support::find_prominent_gyres(grid.psi, 0.2);
+  std::printf("  gyres by prominence >= 0.2 max |psi| (SPH | grid):\n");
+  for (std::size_t k = 0; k < std::max(sph_gyres.size(), grid_gyres.size()); ++k) {
+    const auto show = [&](const std::vector<test_support::Gyre>& gyres) {
+      if (k < gyres.size())
+        std::printf(" %s %7.1f at (%.0f, %.0f)", gyres[k].sign > 0 ? "ccw" : " cw",
+                    gyres[k].extremum, gyres[k].x, gyres[k].y);
+      else
+        std::printf("%36s", "");
+    };
+    std::printf("   ");
+    show(sph_gyres);
+    std::printf("  |");
+    show(grid_gyres);
+    std::printf("\n");
+  }
+  EXPECT_EQ(sph_gyres.size(), grid_gyres.size());
+  // Each SPH gyre has a grid gyre of its sense within 3 km (half the width of the basins the
+  // broad middle gyres fill; their extrema lie on plateaus of psi), its extremum within 15 %.
+  for (const auto& gyre : sph_gyres) {
+    const test_support::Gyre* nearest = nullptr;
+    for (const auto& other : grid_gyres)
+      if (other.sign == gyre.sign &&
+          (!nearest || std::hypot(other.x - gyre.x, other.y - gyre.y) <
+                           std::hypot(nearest->x - gyre.x, nearest->y - gyre.y)))
+        nearest = &other;
+    ASSERT_NE(nearest, nullptr) << "no grid gyre of the sense of the SPH gyre at (" << gyre.x
+                                << ", " << gyre.y << ")";
+    EXPECT_LE(std::hypot(nearest->x - gyre.x, nearest->y - gyre.y), 3000.0)
+        << "SPH gyre at (" << gyre.x << ", " << gyre.y << ")";
+    expect_within(gyre.extremum, nearest->extremum, 0.15, "a gyre's extremum");
+  }
   expect_within(sph.max_speed, grid.max_speed, 0.15, "max speed");
   expect_within(sph.psi_max, grid.psi_max, 0.15, "psi max");
   expect_within(sph.psi_min, grid.psi_min, 0.15, "psi min");

@@ -109,13 +109,13 @@ LakeFigures measure_lake(const Frame& frame, const LakeShape& shape, double plan
 }
 
 RestFigures expect_at_rest_every_frame(const RunResult& run, double speed_bound,
-                                       double surface_bound) {
+                                       double surface_bound, std::size_t output_times) {
   const Table diagnostics = read_table(run.folder + "/diagnostics.csv");
   const auto t = diagnostics.column("t");
   const auto speed = diagnostics.column("max_speed");
   const auto deviation = diagnostics.column("max_surface_deviation");
   RestFigures figures;
-  EXPECT_EQ(t.size(), 11u);
+  EXPECT_EQ(t.size(), output_times);
   if (t.empty()) return figures;
   EXPECT_NEAR(t.back(), 25 * 3600.0, 1e-6);
   for (std::size_t k = 0; k < t.size(); ++k) {

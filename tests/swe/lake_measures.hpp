@@ -4,6 +4,7 @@
 /// measured on the particles of a frame: maximum speed, the least-squares plane of the surface, the
 /// surface setup, and the stream function of the depth-integrated flow q = b v on a regular grid
 /// interpolated from the particles (tests/support/stream_function.hpp), with its gyres.
+#include <cstddef>
 #include <functional>
 #include <vector>
 
@@ -56,9 +57,11 @@ void stream_function_figures(const test_support::GridVectorField& transport, dou
 struct RestFigures {
   double worst_speed = 0, worst_deviation = 0;
 };
-/// Checks a run of 25 h with 11 frames and, at every output time, max_speed below `speed_bound`
-/// and max_surface_deviation below `surface_bound` (each failure names its time).
+/// Checks a run of 25 h with `output_times` rows in diagnostics.csv (the initial frame and
+/// `frames` more: 11 for the lake cases' default of 10) and, at every output time, max_speed
+/// below `speed_bound` and max_surface_deviation below `surface_bound` (each failure names its
+/// time).
 RestFigures expect_at_rest_every_frame(const RunResult& run, double speed_bound,
-                                       double surface_bound);
+                                       double surface_bound, std::size_t output_times = 11);
 
 }  // namespace seiche::swe_test
