@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""\brief Two Seiche builds measured side by side in one run (docs/benchmarks.md, "Side by side with 89befe8"):
-the flagship, two flagship runs started together, and the cost per particle-step across sizes.
+"""\brief Two Seiche builds measured side by side in one run (docs/benchmarks.md, "Side by side
+with 89befe8"): the flagship, two flagship runs started together, and the cost per
+particle-step across sizes.
 
 Each contender is a seiche binary with the case folder of its own commit (the shipped model
 changes between commits, so each binary runs its own lake_ellipse.xml). Every measurement
