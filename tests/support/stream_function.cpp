@@ -146,11 +146,19 @@ GridScalarField stream_function(const GridVectorField& transport) {
   return psi;
 }
 
+namespace {
+/// max |psi| over the wet cells.
+double largest_magnitude(const GridScalarField& psi) {
+  double largest = 0.0;
+  for (std::size_t c = 0; c < psi.grid.size(); ++c)
+    if (psi.wet[c]) largest = std::max(largest, std::abs(psi.values[c]));
+  return largest;
+}
+}  // namespace
+
 std::vector<Gyre> find_gyres(const GridScalarField& psi, double significance) {
   const RegularGrid& grid = psi.grid;
-  double largest = 0.0;
-  for (std::size_t c = 0; c < grid.size(); ++c)
-    if (psi.wet[c]) largest = std::max(largest, std::abs(psi.values[c]));
+  const double largest = largest_magnitude(psi);
   std::vector<Gyre> gyres;
   if (largest == 0.0) return gyres;
   const double threshold = significance * largest;
@@ -193,9 +201,7 @@ std::vector<Gyre> find_gyres(const GridScalarField& psi, double significance) {
 
 std::vector<Gyre> find_prominent_gyres(const GridScalarField& psi, double fraction) {
   const RegularGrid& grid = psi.grid;
-  double largest = 0.0;
-  for (std::size_t c = 0; c < grid.size(); ++c)
-    if (psi.wet[c]) largest = std::max(largest, std::abs(psi.values[c]));
+  const double largest = largest_magnitude(psi);
   std::vector<Gyre> gyres;
   if (largest == 0.0) return gyres;
   for (int sign : {+1, -1}) {

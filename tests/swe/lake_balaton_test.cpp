@@ -109,18 +109,6 @@ std::vector<double> zero_crossings(const std::vector<double>& times,
   return crossings;
 }
 
-void write_psi(const test_support::GridScalarField& psi, const std::string& path) {
-  FILE* file = std::fopen(path.c_str(), "w");
-  ASSERT_NE(file, nullptr) << path;
-  std::fprintf(file, "x,y,psi\n");
-  for (int j = 0; j < psi.grid.ny; ++j)
-    for (int i = 0; i < psi.grid.nx; ++i)
-      if (psi.wet[psi.grid.index(i, j)])
-        std::fprintf(file, "%.10g,%.10g,%.10g\n", psi.grid.centre_x(i), psi.grid.centre_y(j),
-                     psi.values[psi.grid.index(i, j)]);
-  std::fclose(file);
-}
-
 void write_probes(const reference::LakeProbes& probes, const std::string& path) {
   FILE* file = std::fopen(path.c_str(), "w");
   ASSERT_NE(file, nullptr) << path;
@@ -138,16 +126,6 @@ void print(const char* who, const swe_test::LakeFigures& f, double setup) {
     std::printf(" %s %.1f at (%.0f, %.0f)", gyre.sign > 0 ? "ccw" : "cw", gyre.extremum, gyre.x,
                 gyre.y);
   std::printf("\n");
-}
-
-void expect_within(double sph, double grid, double fraction, const char* what) {
-  EXPECT_LE(std::abs(sph - grid), fraction * std::abs(grid))
-      << what << ": SPH " << sph << ", grid " << grid;
-}
-
-void expect_no_confinement(const swe_test::RunResult& run) {
-  const swe_test::Table diagnostics = swe_test::read_table(run.folder + "/diagnostics.csv");
-  for (double confined : diagnostics.column("confined_particles")) EXPECT_EQ(confined, 0.0);
 }
 
 TEST(SweLakeBalaton, SeichePeriodOfTheGridReferenceIsTheCasesRamp) {
@@ -190,7 +168,7 @@ TEST(SweLakeBalaton, StaysAtRestOnTheShorelineAndRasterBedAtEveryOutputTimeOver2
   // The case's 25 frames (hourly) after the initial one.
   const auto [worst_speed, worst_deviation] =
       swe_test::expect_at_rest_every_frame(run, 1e-3, 1e-3, 26);
-  expect_no_confinement(run);
+  swe_test::expect_no_confinement(run);
   EXPECT_EQ(slurp(run.folder + "/run.log").find("group 'calibrate' hit its iteration cap"),
             std::string::npos);
   std::printf("lake_balaton at rest: max speed %.3e m/s, max |eta| %.3e m over 25 h\n",
@@ -202,7 +180,7 @@ TEST(SweLakeBalaton, WindSetUpSpeedAndGyresMatchTheGridReference) {
   const swe_test::RunResult& run = swe_test::run_case_once(
       "lake_balaton", {{"frames", std::to_string(kFrames)}}, "lake_balaton");
   ASSERT_EQ(run.exit_code, 0) << run.errors;
-  expect_no_confinement(run);
+  swe_test::expect_no_confinement(run);
   const swe_test::Frame frame = swe_test::read_frame(run.folder, "lake_balaton");
   EXPECT_NEAR(frame.time, kEndTime, 1e-6);
   const double from = kEndTime - period;
@@ -234,12 +212,12 @@ TEST(SweLakeBalaton, WindSetUpSpeedAndGyresMatchTheGridReference) {
 
   const swe_test::LakeFigures sph = swe_test::measure_lake(
       frame, lake_shape(), 2 * kParticleSpacing, kGridSpacing, 2 * kParticleSpacing);
-  write_psi(sph.psi, run.folder + "/psi.csv");
+  swe_test::write_psi(sph.psi, run.folder + "/psi.csv");
   const swe_test::LakeFigures grid = swe_test::grid_figures(fields);
   const std::string grid_folder =
       std::filesystem::path(run.folder).parent_path().string() + "/lake_balaton_grid";
   std::filesystem::create_directories(grid_folder);
-  write_psi(grid.psi, grid_folder + "/psi.csv");
+  swe_test::write_psi(grid.psi, grid_folder + "/psi.csv");
   write_probes(fields.probes, grid_folder + "/probes.csv");
 
   // Linear set-up (wind stress over the water's weight): tau / rho = k_v |w| w, its component
@@ -256,7 +234,7 @@ TEST(SweLakeBalaton, WindSetUpSpeedAndGyresMatchTheGridReference) {
               from, linear, distance);
   print("SPH", sph, sph_setup);
   print("grid", grid, grid_setup_ends);
-  expect_within(sph_setup, grid_setup_ends, 0.15, "set-up between the ends");
+  swe_test::expect_within(sph_setup, grid_setup_ends, 0.15, "set-up between the ends");
   // Gyres by prominence (test_support::find_prominent_gyres): along this chain of basins the
   // saddles between neighbouring gyres lie near 20 % of max |psi|, where the region rule of the
   // other lakes (sph.gyres) merges or splits them with the last digit of psi.
@@ -291,11 +269,11 @@ TEST(SweLakeBalaton, WindSetUpSpeedAndGyresMatchTheGridReference) {
                                 << ", " << gyre.y << ")";
     EXPECT_LE(std::hypot(nearest->x - gyre.x, nearest->y - gyre.y), 3000.0)
         << "SPH gyre at (" << gyre.x << ", " << gyre.y << ")";
-    expect_within(gyre.extremum, nearest->extremum, 0.15, "a gyre's extremum");
+    swe_test::expect_within(gyre.extremum, nearest->extremum, 0.15, "a gyre's extremum");
   }
-  expect_within(sph.max_speed, grid.max_speed, 0.15, "max speed");
-  expect_within(sph.psi_max, grid.psi_max, 0.15, "psi max");
-  expect_within(sph.psi_min, grid.psi_min, 0.15, "psi min");
+  swe_test::expect_within(sph.max_speed, grid.max_speed, 0.15, "max speed");
+  swe_test::expect_within(sph.psi_max, grid.psi_max, 0.15, "psi max");
+  swe_test::expect_within(sph.psi_min, grid.psi_min, 0.15, "psi min");
 }
 
 }  // namespace

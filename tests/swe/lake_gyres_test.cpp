@@ -62,11 +62,6 @@ Comparison compare(const std::string& case_name, reference::LakeBed bed,
   return comparison;
 }
 
-void expect_within(double sph, double grid, double fraction, const char* what) {
-  EXPECT_LE(std::abs(sph - grid), fraction * std::abs(grid))
-      << what << ": SPH " << sph << ", grid " << grid;
-}
-
 TEST(SweLakeGyres, SlopedSquareTurnsOneGyreLikeTheGridReference) {
   const Comparison c = compare("lake_square_slope", reference::LakeBed::Slope,
                                swe_test::square_lake(2000), 2000.0 / 55);
@@ -75,8 +70,8 @@ TEST(SweLakeGyres, SlopedSquareTurnsOneGyreLikeTheGridReference) {
   EXPECT_EQ(c.sph.gyres[0].sign, c.grid.gyres[0].sign);
   EXPECT_GE(c.sph.max_speed, 0.12);
   EXPECT_LE(c.sph.max_speed, 0.3);
-  expect_within(c.sph.max_speed, c.grid.max_speed, 0.2, "max speed");
-  expect_within(c.sph.gyres[0].extremum, c.grid.gyres[0].extremum, 0.2, "psi extremum");
+  swe_test::expect_within(c.sph.max_speed, c.grid.max_speed, 0.2, "max speed");
+  swe_test::expect_within(c.sph.gyres[0].extremum, c.grid.gyres[0].extremum, 0.2, "psi extremum");
 }
 
 TEST(SweLakeGyres, DoubleSlopedSquareTurnsTwoCounterRotatingGyresLikeTheGridReference) {
@@ -87,9 +82,9 @@ TEST(SweLakeGyres, DoubleSlopedSquareTurnsTwoCounterRotatingGyresLikeTheGridRefe
   EXPECT_EQ(c.sph.gyres[0].sign * c.sph.gyres[1].sign, -1);
   EXPECT_GE(c.sph.max_speed, 0.12);
   EXPECT_LE(c.sph.max_speed, 0.3);
-  expect_within(c.sph.max_speed, c.grid.max_speed, 0.2, "max speed");
-  expect_within(c.sph.psi_max, c.grid.psi_max, 0.2, "psi max");
-  expect_within(c.sph.psi_min, c.grid.psi_min, 0.2, "psi min");
+  swe_test::expect_within(c.sph.max_speed, c.grid.max_speed, 0.2, "max speed");
+  swe_test::expect_within(c.sph.psi_max, c.grid.psi_max, 0.2, "psi max");
+  swe_test::expect_within(c.sph.psi_min, c.grid.psi_min, 0.2, "psi min");
 }
 
 TEST(SweLakeGyres, EllipseTurnsTwoCounterRotatingGyresLikeTheGridReference) {
@@ -98,9 +93,9 @@ TEST(SweLakeGyres, EllipseTurnsTwoCounterRotatingGyresLikeTheGridReference) {
   ASSERT_EQ(c.grid.gyres.size(), 2u);
   ASSERT_EQ(c.sph.gyres.size(), 2u);
   EXPECT_EQ(c.sph.gyres[0].sign * c.sph.gyres[1].sign, -1);
-  expect_within(c.sph.max_speed, c.grid.max_speed, 0.2, "max speed");
-  expect_within(c.sph.psi_max, c.grid.psi_max, 0.2, "psi max");
-  expect_within(c.sph.psi_min, c.grid.psi_min, 0.2, "psi min");
+  swe_test::expect_within(c.sph.max_speed, c.grid.max_speed, 0.2, "max speed");
+  swe_test::expect_within(c.sph.psi_max, c.grid.psi_max, 0.2, "psi max");
+  swe_test::expect_within(c.sph.psi_min, c.grid.psi_min, 0.2, "psi min");
   // Reported, not asserted (docs/numerics.md "What the lakes must show": do not tune to the
   // seed's figure).
   std::printf("lake_ellipse setup (max - min eta): SPH %.4f m; linear theory 0.043-0.046 m along "

@@ -45,18 +45,6 @@ swe_test::LakeShape lake_shape() {
   return swe_test::polygon_lake({shore.outer.begin(), shore.outer.end()}, islands);
 }
 
-void write_psi(const test_support::GridScalarField& psi, const std::string& path) {
-  FILE* file = std::fopen(path.c_str(), "w");
-  ASSERT_NE(file, nullptr) << path;
-  std::fprintf(file, "x,y,psi\n");
-  for (int j = 0; j < psi.grid.ny; ++j)
-    for (int i = 0; i < psi.grid.nx; ++i)
-      if (psi.wet[psi.grid.index(i, j)])
-        std::fprintf(file, "%.10g,%.10g,%.10g\n", psi.grid.centre_x(i), psi.grid.centre_y(j),
-                     psi.values[psi.grid.index(i, j)]);
-  std::fclose(file);
-}
-
 swe_test::LakeFigures grid_reference(const std::string& folder) {
   reference::LakeSetup setup;
   setup.bed = reference::LakeBed::Files;
@@ -65,7 +53,7 @@ swe_test::LakeFigures grid_reference(const std::string& folder) {
   setup.spacing = kGridSpacing;
   const swe_test::LakeFigures figures = swe_test::grid_figures(reference::run_lake(setup));
   std::filesystem::create_directories(folder);
-  write_psi(figures.psi, folder + "/psi.csv");
+  swe_test::write_psi(figures.psi, folder + "/psi.csv");
   return figures;
 }
 
@@ -81,22 +69,12 @@ void print(const char* who, const swe_test::LakeFigures& f) {
   std::printf("\n");
 }
 
-void expect_within(double sph, double grid, double fraction, const char* what) {
-  EXPECT_LE(std::abs(sph - grid), fraction * std::abs(grid))
-      << what << ": SPH " << sph << ", grid " << grid;
-}
-
-void expect_no_confinement(const swe_test::RunResult& run) {
-  const swe_test::Table diagnostics = swe_test::read_table(run.folder + "/diagnostics.csv");
-  for (double confined : diagnostics.column("confined_particles")) EXPECT_EQ(confined, 0.0);
-}
-
 TEST(SweLakeIsland, StaysAtRestOnTheRasterBedAtEveryOutputTimeOver25Hours) {
   const swe_test::RunResult& run =
       swe_test::run_case_once("lake_island", {{"wx", "0"}, {"wy", "0"}}, "lake_island_rest");
   ASSERT_EQ(run.exit_code, 0) << run.errors;
   const auto [worst_speed, worst_deviation] = swe_test::expect_at_rest_every_frame(run, 1e-3, 1e-3);
-  expect_no_confinement(run);
+  swe_test::expect_no_confinement(run);
   std::ifstream log(run.folder + "/run.log");
   ASSERT_TRUE(log) << run.folder << "/run.log";
   std::stringstream text;
@@ -109,12 +87,12 @@ TEST(SweLakeIsland, StaysAtRestOnTheRasterBedAtEveryOutputTimeOver25Hours) {
 TEST(SweLakeIsland, WindDrivesTheCirculationAroundTheIslandLikeTheGridReference) {
   const swe_test::RunResult& run = swe_test::run_case_once("lake_island", {}, "lake_island");
   ASSERT_EQ(run.exit_code, 0) << run.errors;
-  expect_no_confinement(run);
+  swe_test::expect_no_confinement(run);
   const swe_test::Frame frame = swe_test::read_frame(run.folder, "lake_island");
   EXPECT_NEAR(frame.time, 25 * 3600.0, 1e-6);
   const swe_test::LakeFigures sph = swe_test::measure_lake(
       frame, lake_shape(), 2 * kParticleSpacing, kGridSpacing, 2 * kParticleSpacing);
-  write_psi(sph.psi, run.folder + "/psi.csv");
+  swe_test::write_psi(sph.psi, run.folder + "/psi.csv");
   const swe_test::LakeFigures grid =
       grid_reference(std::filesystem::path(run.folder).parent_path().string() +
                      "/lake_island_grid");
@@ -124,10 +102,10 @@ TEST(SweLakeIsland, WindDrivesTheCirculationAroundTheIslandLikeTheGridReference)
   ASSERT_EQ(sph.islands.size(), 1u);
   ASSERT_EQ(grid.islands.size(), 1u);
   EXPECT_EQ(sph.gyres.size(), grid.gyres.size());
-  expect_within(sph.max_speed, grid.max_speed, 0.15, "max speed");
-  expect_within(sph.psi_max, grid.psi_max, 0.15, "psi max");
-  expect_within(sph.psi_min, grid.psi_min, 0.15, "psi min");
-  expect_within(sph.islands[0].psi, grid.islands[0].psi, 0.15, "island psi");
+  swe_test::expect_within(sph.max_speed, grid.max_speed, 0.15, "max speed");
+  swe_test::expect_within(sph.psi_max, grid.psi_max, 0.15, "psi max");
+  swe_test::expect_within(sph.psi_min, grid.psi_min, 0.15, "psi min");
+  swe_test::expect_within(sph.islands[0].psi, grid.islands[0].psi, 0.15, "island psi");
 }
 
 }  // namespace

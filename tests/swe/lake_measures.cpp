@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace seiche::swe_test {
@@ -125,6 +126,28 @@ RestFigures expect_at_rest_every_frame(const RunResult& run, double speed_bound,
     figures.worst_deviation = std::max(figures.worst_deviation, deviation[k]);
   }
   return figures;
+}
+
+void expect_within(double sph, double grid, double fraction, const char* what) {
+  EXPECT_LE(std::abs(sph - grid), fraction * std::abs(grid))
+      << what << ": SPH " << sph << ", grid " << grid;
+}
+
+void expect_no_confinement(const RunResult& run) {
+  const Table diagnostics = read_table(run.folder + "/diagnostics.csv");
+  for (double confined : diagnostics.column("confined_particles")) EXPECT_EQ(confined, 0.0);
+}
+
+void write_psi(const test_support::GridScalarField& psi, const std::string& path) {
+  FILE* file = std::fopen(path.c_str(), "w");
+  ASSERT_NE(file, nullptr) << path;
+  std::fprintf(file, "x,y,psi\n");
+  for (int j = 0; j < psi.grid.ny; ++j)
+    for (int i = 0; i < psi.grid.nx; ++i)
+      if (psi.wet[psi.grid.index(i, j)])
+        std::fprintf(file, "%.10g,%.10g,%.10g\n", psi.grid.centre_x(i), psi.grid.centre_y(j),
+                     psi.values[psi.grid.index(i, j)]);
+  std::fclose(file);
 }
 
 }  // namespace seiche::swe_test

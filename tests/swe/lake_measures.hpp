@@ -6,6 +6,7 @@
 /// interpolated from the particles (tests/support/stream_function.hpp), with its gyres.
 #include <cstddef>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "support/plane_fit.hpp"
@@ -63,5 +64,14 @@ struct RestFigures {
 /// time).
 RestFigures expect_at_rest_every_frame(const RunResult& run, double speed_bound,
                                        double surface_bound, std::size_t output_times = 11);
+
+/// \brief Expects |sph - grid| <= fraction |grid|, naming `what` and both values.
+void expect_within(double sph, double grid, double fraction, const char* what);
+
+/// \brief Expects diagnostics.csv's confined_particles to be 0 at every output time.
+void expect_no_confinement(const RunResult& run);
+
+/// \brief Writes psi per wet cell as CSV (x, y, psi), for the plotting scripts.
+void write_psi(const test_support::GridScalarField& psi, const std::string& path);
 
 }  // namespace seiche::swe_test
