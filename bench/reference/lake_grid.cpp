@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -104,6 +105,16 @@ std::pair<double, double> wind_stress_at(const LakeSetup& setup, double t) {
   }
   const double speed = std::hypot(wx, wy);
   return {wind_coefficient(speed) * speed * wx, wind_coefficient(speed) * speed * wy};
+}
+
+bool write_lake_probes(const std::string& path, const LakeProbes& probes) {
+  FILE* file = std::fopen(path.c_str(), "w");
+  if (!file) return false;
+  std::fprintf(file, "t,point,eta\n");
+  for (std::size_t k = 0; k < probes.times.size(); ++k)
+    for (std::size_t p = 0; p < probes.eta[k].size(); ++p)
+      std::fprintf(file, "%.10g,%zu,%.10g\n", probes.times[k], p, probes.eta[k][p]);
+  return std::fclose(file) == 0;
 }
 
 LakeFields run_lake(const LakeSetup& setup) { return run_lake_snapshots(setup).back(); }

@@ -58,6 +58,10 @@ struct LakeProbes {
   std::vector<std::vector<double>> eta;
 };
 
+/// \brief Writes `probes` as CSV (t, point, eta: one row per point per time); false when the
+/// file cannot be written.
+bool write_lake_probes(const std::string& path, const LakeProbes& probes);
+
 /// \brief Wind coefficient k_v of docs/numerics.md (Dean & Dalrymple): 1.2e-6 below 5.6 m/s, else
 /// 1.2e-6 + 2.25e-6 (1 - 5.6/|w|)^2.
 double wind_coefficient(double wind_speed);

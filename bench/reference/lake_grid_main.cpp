@@ -64,17 +64,6 @@ std::vector<std::pair<double, double>> points_of(const std::string& list) {
   return points;
 }
 
-/// DIR/probes.csv: one row per probe point per recorded time; false when it cannot be written.
-bool write_probes(const std::string& out_dir, const seiche::reference::LakeProbes& probes) {
-  FILE* file = std::fopen((out_dir + "/probes.csv").c_str(), "w");
-  if (!file) return false;
-  std::fprintf(file, "t,point,eta\n");
-  for (std::size_t k = 0; k < probes.times.size(); ++k)
-    for (std::size_t p = 0; p < probes.eta[k].size(); ++p)
-      std::fprintf(file, "%.10g,%zu,%.10g\n", probes.times[k], p, probes.eta[k][p]);
-  return std::fclose(file) == 0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -197,7 +186,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "lake_grid: cannot write %s/snapshots.csv\n", out_dir.c_str());
     return 1;
   }
-  if (!setup.probe_points.empty() && !write_probes(out_dir, fields.probes)) {
+  if (!setup.probe_points.empty() && !write_lake_probes(out_dir + "/probes.csv", fields.probes)) {
     std::fprintf(stderr, "lake_grid: cannot write %s/probes.csv\n", out_dir.c_str());
     return 1;
   }

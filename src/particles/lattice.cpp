@@ -297,7 +297,10 @@ std::vector<LatticePoint> lattice_positions(const ParticleSet& set, int dimensio
   std::vector<LatticePoint> points;
   if (!usable(set, dimension)) return points;
   const Lattice lattice = make_lattice(set, dimension, domain_lower, domain_upper);
-  points.reserve(lattice_point_count(set, dimension, domain_lower, domain_upper));
+  // Room for the points before the clearance filter (an upper bound that needs no index).
+  ParticleSet unfiltered = set;
+  unfiltered.clearance = 0;
+  points.reserve(lattice_point_count(unfiltered, dimension, domain_lower, domain_upper));
   const ClearanceTest clearance(set);
   for_each_row(lattice, [&](long long row, double y, double z) {
     const double offset = lattice.row_offset(row);

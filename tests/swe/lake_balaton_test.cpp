@@ -109,16 +109,6 @@ std::vector<double> zero_crossings(const std::vector<double>& times,
   return crossings;
 }
 
-void write_probes(const reference::LakeProbes& probes, const std::string& path) {
-  FILE* file = std::fopen(path.c_str(), "w");
-  ASSERT_NE(file, nullptr) << path;
-  std::fprintf(file, "t,point,eta\n");
-  for (std::size_t k = 0; k < probes.times.size(); ++k)
-    for (std::size_t p = 0; p < probes.eta[k].size(); ++p)
-      std::fprintf(file, "%.10g,%zu,%.10g\n", probes.times[k], p, probes.eta[k][p]);
-  std::fclose(file);
-}
-
 void print(const char* who, const swe_test::LakeFigures& f, double setup) {
   std::printf("  %-5s set-up %.4f m, max speed %.4f m/s, psi in [%.1f, %.1f] m^3/s, %zu gyre(s):",
               who, setup, f.max_speed, f.psi_min, f.psi_max, f.gyres.size());
@@ -218,7 +208,7 @@ TEST(SweLakeBalaton, WindSetUpSpeedAndGyresMatchTheGridReference) {
       std::filesystem::path(run.folder).parent_path().string() + "/lake_balaton_grid";
   std::filesystem::create_directories(grid_folder);
   swe_test::write_psi(grid.psi, grid_folder + "/psi.csv");
-  write_probes(fields.probes, grid_folder + "/probes.csv");
+  EXPECT_TRUE(reference::write_lake_probes(grid_folder + "/probes.csv", fields.probes));
 
   // Linear set-up (wind stress over the water's weight): tau / rho = k_v |w| w, its component
   // along the axis between the probes, over g h with h = 3.2 m the mean depth.
