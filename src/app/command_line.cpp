@@ -6,13 +6,15 @@
 #include <filesystem>
 
 #include "seiche/core/diagnostics.hpp"
+#include "seiche/time/backend_choice.hpp"
 
 namespace seiche::app {
 namespace {
 
 const std::vector<std::string> kRunOptions = {"-o", "--output", "--set", "--threads", "--end-time",
                                               "--max-steps", "--restart", "--checkpoint-every",
-                                              "--keep-checkpoints", "--quiet", "--profile"};
+                                              "--keep-checkpoints", "--quiet", "--profile",
+                                              "--backend"};
 const std::vector<std::string> kCheckOptions = {"--set"};
 /// The most threads --threads accepts.
 constexpr std::int64_t kMaxThreads = 4096;
@@ -140,6 +142,17 @@ ParsedCommandLine parse_command_line(const std::vector<std::string>& arguments) 
     } else if (option == "--restart") {
       if (value.empty()) return failure("'--restart' needs a checkpoint file");
       line.restart = value;
+    } else if (option == "--backend") {
+      const std::vector<std::string> names(std::begin(time::kBackendNames),
+                                           std::end(time::kBackendNames));
+      const auto named = std::find(names.begin(), names.end(), value);
+      if (named == names.end()) {
+        std::string message = "'--backend " + value + "': unknown backend";
+        const std::string close = closest_match(value, names);
+        if (!close.empty()) message += "; did you mean '" + close + "'?";
+        return failure(message + " (allowed: 'auto', 'bytecode' or 'native')");
+      }
+      line.backend = static_cast<time::BackendRequest>(named - names.begin());
     }
   }
   if (line.case_file.empty())
@@ -169,6 +182,9 @@ options of 'run':
   --keep-checkpoints N   keep the last N checkpoints this run writes (default 2; 0: all)
   --quiet                no progress bar or per-frame lines (warnings and errors still show)
   --profile              print where the run's time went (phases, kinds of work, iterations)
+  --backend B            auto (default), bytecode or native: how the equations are evaluated;
+                         native compiles the pair sums to machine code with the system compiler
+                         (cached), auto does so when the run is long; results are bitwise equal
 
 exit codes: 0 success, 1 internal error, 2 invalid case or arguments, 3 numerical failure.
 OMP_WAIT_POLICY: passive unless set (seiche re-executes itself with it). See docs/cli.md.

@@ -124,6 +124,7 @@ int run_command(const CommandLine& line, const std::string& invocation) {
   options.case_hash = compiled->hash;
   options.data_files = compiled->data_files;
   options.profile = line.profile;
+  options.backend = line.backend;
   options.log_header = {std::string("seiche ") + version(), "command: " + invocation,
                         wait_policy_note()};
   for (const auto& [name, value] : line.sets) options.log_header.push_back("--set " + name + "=" + value);

@@ -8,6 +8,11 @@ add_library(seiche_exec
   reduction_stage.cpp
   scalar_stage.cpp
   bytecode_backend.cpp
+  native_source.cpp
+  native_compiler.cpp
+  native_pair_stage.cpp
+  native_backend.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/native_prelude.cpp
   executor.cpp
   work_profile.cpp
 )
@@ -20,3 +25,14 @@ target_compile_definitions(seiche_exec PUBLIC SEICHE_PROFILING=$<BOOL:${SEICHE_P
 # AVX-512F clone, GCC would otherwise fuse r_c * r_c + ... into multiply-adds and round
 # differently from the unfused chain.
 set_source_files_properties(pair_stage.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The native backend's generated code starts with Seiche's scalar functions (native_source.hpp):
+# the header's text, read when CMake configures (and again whenever it changes).
+set(scalar_functions ${PROJECT_SOURCE_DIR}/include/seiche/expr/scalar_functions.hpp)
+file(READ ${scalar_functions} SEICHE_SCALAR_FUNCTIONS)
+string(REPLACE "#pragma once" "" SEICHE_SCALAR_FUNCTIONS "${SEICHE_SCALAR_FUNCTIONS}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${scalar_functions})
+configure_file(native_prelude.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/native_prelude.cpp @ONLY)
+target_include_directories(seiche_exec PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The compiler the generated code is built with (SEICHE_NATIVE_CXX overrides it at run time).
+target_compile_definitions(seiche_exec PRIVATE SEICHE_NATIVE_CXX="${CMAKE_CXX_COMPILER}")
+target_link_libraries(seiche_exec PRIVATE ${CMAKE_DL_LIBS})

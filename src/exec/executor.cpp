@@ -41,21 +41,6 @@ GhostBoundary::ImageFields image_fields(const plan::Plan& plan, const std::vecto
   return fields;
 }
 
-/// Every program of the plan, for the executor's table of prepared stages.
-std::vector<const plan::Program*> plan_programs(const plan::Plan& plan) {
-  std::vector<const plan::Program*> programs;
-  for (const plan::Program& program : plan.region_tests) programs.push_back(&program);
-  for (const auto* groups : {&plan.initial, &plan.groups})
-    for (const plan::GroupPlan& group : *groups) {
-      programs.push_back(&group.body);
-      programs.push_back(&group.until);
-    }
-  programs.push_back(&plan.time_step);
-  programs.push_back(&plan.output_only);
-  for (const auto& [name, program] : plan.diagnostics) programs.push_back(&program);
-  return programs;
-}
-
 exec::Work work_of(plan::Stage::Kind kind) {
   switch (kind) {
     case plan::Stage::Kind::Pair: return exec::Work::PairPass;
@@ -85,7 +70,7 @@ Executor::Executor(const plan::Plan& plan, ParticleStore& store, GhostBoundary* 
     ghosts_->set_image_fields(image_fields(plan, store_field_));
     search_.set_pair_filter(ghosts_->pair_filter());  // visibility across polygon walls
   }
-  for (const plan::Program* program : plan_programs(plan))
+  for (const plan::Program* program : plan::plan_programs(plan))
     for (const plan::Stage& stage : program->stages) prepared_.emplace(&stage, nullptr);
   search_.set_domain(domain_lower, domain_upper);
   search_.set_threads(threads_);

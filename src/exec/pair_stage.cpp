@@ -22,6 +22,7 @@
 #include <stdexcept>
 
 #include "data_call.hpp"
+#include "pair_pass.hpp"
 #include "particle_block.hpp"
 #include "prepared_code.hpp"
 #include "register_block.hpp"
@@ -305,13 +306,14 @@ void accumulate_runs(const double* const* values, const PairBlock& block, double
 }
 
 void accumulate(const PreparedCode& prepared, RegisterBlock& registers, const PairBlock& block,
-                const std::vector<double*>& sums) {
-  for (std::size_t first = 0; first < sums.size(); first += kInterleaved) {
-    const std::size_t count = std::min(kInterleaved, sums.size() - first);
+                double* const* sums) {
+  const std::size_t store_count = prepared.store_registers.size();
+  for (std::size_t first = 0; first < store_count; first += kInterleaved) {
+    const std::size_t count = std::min(kInterleaved, store_count - first);
     const double* values[kInterleaved];
     for (std::size_t s = 0; s < count; ++s)
       values[s] = registers[prepared.store_registers[first + s]];
-    double* const* group = sums.data() + first;
+    double* const* group = sums + first;
     switch (count) {
       case 1:
         accumulate_runs<1>(values, block, group);
@@ -327,22 +329,6 @@ void accumulate(const PreparedCode& prepared, RegisterBlock& registers, const Pa
         break;
     }
   }
-}
-
-/// Chunks of a pair pass per thread with more than one thread (taken dynamically).
-constexpr int kPairChunksPerThread = 16;
-
-/// The first particle of chunk `part` of `parts`: chunks hold about equal numbers of pairs.
-std::size_t balanced_start(const std::vector<std::uint64_t>& offsets, std::size_t set_begin,
-                           std::size_t set_end, int part, int parts) {
-  if (part == 0) return set_begin;
-  if (part == parts) return set_end;
-  const std::uint64_t first = offsets[set_begin], last = offsets[set_end];
-  const std::uint64_t target =
-      first + (last - first) * static_cast<std::uint64_t>(part) / static_cast<std::uint64_t>(parts);
-  const auto at = std::lower_bound(offsets.begin() + static_cast<std::ptrdiff_t>(set_begin),
-                                   offsets.begin() + static_cast<std::ptrdiff_t>(set_end), target);
-  return static_cast<std::size_t>(at - offsets.begin());
 }
 
 /// Cuts the block of pairs [first, first + lanes) into runs; `i` is the particle of pair `first`
@@ -364,18 +350,92 @@ void describe_block(const NeighbourList& list, std::uint64_t first, int lanes, s
   block.run_start[block.run_count] = lanes;
 }
 
+/// The bytecode's chunk runner: one register block per thread; a chunk's pairs are cut into blocks
+/// of kBlockLanes pairs (a block may span several particles i).
+class BlockRunner {
+ public:
+  BlockRunner(const PreparedCode& prepared, const PairSources& sources,
+              const StageContext& context, const NeighbourList& list)
+      : prepared_(prepared), sources_(sources), context_(context), list_(list),
+        registers_(prepared.register_count) {
+    fill_uniforms(prepared, context, registers_);
+  }
+
+  void operator()(std::size_t begin, std::size_t end, double* const* sums) {
+    for (std::size_t s = 0; s < prepared_.store_registers.size(); ++s)
+      std::fill(sums[s] + begin, sums[s] + end, 0.0);
+    const std::uint64_t pair_end = list_.offsets[end];
+    std::size_t i = begin;
+    for (std::uint64_t first = list_.offsets[begin]; first < pair_end; first += kBlockLanes) {
+      const int lanes = static_cast<int>(std::min<std::uint64_t>(kBlockLanes, pair_end - first));
+      describe_block(list_, first, lanes, i, block_);
+      run_pair_block(prepared_, sources_, context_, registers_, block_);
+      accumulate(prepared_, registers_, block_, sums);
+    }
+  }
+
+ private:
+  const PreparedCode& prepared_;
+  const PairSources& sources_;
+  const StageContext& context_;
+  const NeighbourList& list_;
+  RegisterBlock registers_;
+  PairBlock block_;
+};
+
 }  // namespace
+
+PairTargets pair_targets(const plan::Stage& stage, const PreparedCode& prepared,
+                         StageContext& context, std::vector<std::vector<double>>& results) {
+  if (context.neighbours == nullptr)
+    throw std::logic_error("pair stage '" + stage.description + "' without neighbour lists");
+  PairTargets targets;
+  targets.list = context.neighbours;
+  targets.set_begin = context.store.set_begin(stage.set);
+  targets.set_end = context.store.set_end(stage.set);
+  if (targets.list->particle_count() < targets.set_end)
+    throw std::logic_error("pair stage '" + stage.description +
+                           "': the neighbour lists do not cover its particle set");
+  const std::size_t store_count = stage.stores.size();
+  if (results.size() < store_count) results.resize(store_count);
+  targets.field.resize(store_count);
+  targets.fresh.assign(store_count, false);
+  for (std::size_t s = 0; s < store_count; ++s) {
+    const plan::Store& store = stage.stores[s];
+    targets.field[s] = context.store.component(context.store_field[store.field], store.component);
+    for (std::size_t k = 0; k < prepared.block_code.size(); ++k) {
+      const plan::Instruction& in = prepared.block_code[k];
+      const FusedOperands& fused = prepared.fused[k];
+      const bool loads = (in.op == plan::OpCode::LoadField || in.op == plan::OpCode::LoadFieldJ) &&
+                         in.field == store.field;
+      const bool fuses = ((fused.source[0] != OperandSource::Register ||
+                           fused.distance_dimension > 0) &&
+                          fused.field[0] == store.field) ||
+                         (fused.source[1] != OperandSource::Register &&
+                          fused.field[1] == store.field);
+      if (loads || fuses) targets.fresh[s] = true;
+    }
+    if (targets.fresh[s]) results[s].resize(targets.set_end - targets.set_begin);
+  }
+  return targets;
+}
+
+std::size_t balanced_start(const std::vector<std::uint64_t>& offsets, std::size_t set_begin,
+                           std::size_t set_end, int part, int parts) {
+  if (part == 0) return set_begin;
+  if (part == parts) return set_end;
+  const std::uint64_t first = offsets[set_begin], last = offsets[set_end];
+  const std::uint64_t target =
+      first + (last - first) * static_cast<std::uint64_t>(part) / static_cast<std::uint64_t>(parts);
+  const auto at = std::lower_bound(offsets.begin() + static_cast<std::ptrdiff_t>(set_begin),
+                                   offsets.begin() + static_cast<std::ptrdiff_t>(set_end), target);
+  return static_cast<std::size_t>(at - offsets.begin());
+}
 
 void run_pair_stage(const plan::Stage& stage, const PreparedCode& prepared, StageContext& context,
                     std::vector<std::vector<double>>& results) {
-  if (context.neighbours == nullptr)
-    throw std::logic_error("pair stage '" + stage.description + "' without neighbour lists");
-  const NeighbourList& list = *context.neighbours;
-  const std::size_t set_begin = context.store.set_begin(stage.set);
-  const std::size_t set_end = context.store.set_end(stage.set);
-  if (list.particle_count() < set_end)
-    throw std::logic_error("pair stage '" + stage.description +
-                           "': the neighbour lists do not cover its particle set");
+  const PairTargets targets = pair_targets(stage, prepared, context, results);
+  const NeighbourList& list = *targets.list;
   const std::size_t code_size = prepared.block_code.size();
   PairSources sources{std::vector<const double*>(code_size, nullptr),
                       {std::vector<const double*>(code_size, nullptr),
@@ -395,65 +455,8 @@ void run_pair_stage(const plan::Stage& stage, const PreparedCode& prepared, Stag
     for (int c = 0; c < prepared.fused[k].distance_dimension; ++c)
       sources.position[k][c] = field_array(prepared.fused[k].field[0], c);
   }
-  // Gather form: a store into a field the stage reads goes to a fresh array, copied in after
-  // every particle is done; a field the stage does not read is summed in place (no one reads it).
-  const std::size_t store_count = stage.stores.size();
-  if (results.size() < store_count) results.resize(store_count);
-  std::vector<double*> targets(store_count);
-  std::vector<bool> fresh(store_count, false);
-  for (std::size_t s = 0; s < store_count; ++s) {
-    const plan::Store& store = stage.stores[s];
-    targets[s] = field_array(store.field, store.component);
-    for (std::size_t k = 0; k < code_size; ++k) {
-      const plan::Instruction& in = prepared.block_code[k];
-      const bool loads = (in.op == plan::OpCode::LoadField || in.op == plan::OpCode::LoadFieldJ) &&
-                         in.field == store.field;
-      const bool fuses = ((prepared.fused[k].source[0] != OperandSource::Register ||
-                           prepared.fused[k].distance_dimension > 0) &&
-                          prepared.fused[k].field[0] == store.field) ||
-                         (prepared.fused[k].source[1] != OperandSource::Register &&
-                          prepared.fused[k].field[1] == store.field);
-      if (loads || fuses) fresh[s] = true;
-    }
-    if (fresh[s]) results[s].resize(set_end - set_begin);
-  }
-
-#pragma omp parallel num_threads(context.threads)
-  {
-    const int part = omp_get_thread_num(), parts = omp_get_num_threads();
-    std::vector<double*> sums(store_count);
-    for (std::size_t s = 0; s < store_count; ++s)
-      sums[s] = fresh[s] ? results[s].data() - set_begin : targets[s];  // indexed by particle
-    RegisterBlock registers(prepared.register_count);
-    fill_uniforms(prepared, context, registers);
-    PairBlock block;
-    // Chunks of about equal pair counts, taken by whichever thread is free: a thread that the
-    // system deschedules (another program on the cores, a slow vCPU) does not hold the others
-    // up at the barrier. A particle's sum is made within one chunk, in list order, so the
-    // rounding is the same for any chunking and thread count.
-    const int chunks = parts == 1 ? 1 : kPairChunksPerThread * parts;
-#pragma omp for schedule(dynamic, 1)
-    for (int chunk = 0; chunk < chunks; ++chunk) {
-      const std::size_t begin = balanced_start(list.offsets, set_begin, set_end, chunk, chunks);
-      const std::size_t end = balanced_start(list.offsets, set_begin, set_end, chunk + 1, chunks);
-      for (std::size_t s = 0; s < store_count; ++s) std::fill(sums[s] + begin, sums[s] + end, 0.0);
-      const std::uint64_t pair_end = end > begin ? list.offsets[end] : 0;
-      std::size_t i = begin;
-      for (std::uint64_t first = end > begin ? list.offsets[begin] : 0; first < pair_end;
-           first += kBlockLanes) {
-        const int lanes = static_cast<int>(std::min<std::uint64_t>(kBlockLanes, pair_end - first));
-        describe_block(list, first, lanes, i, block);
-        run_pair_block(prepared, sources, context, registers, block);
-        accumulate(prepared, registers, block, sums);
-      }
-    }
-    // (the implicit barrier of `omp for`)
-    // Swap-in step of the gather form: every sum is final, copy each thread's slice back.
-    std::size_t copy_begin = 0, copy_end = 0;
-    slice(set_begin, set_end, part, parts, copy_begin, copy_end);
-    for (std::size_t s = 0; s < store_count; ++s)
-      if (fresh[s]) std::copy(sums[s] + copy_begin, sums[s] + copy_end, targets[s] + copy_begin);
-  }
+  const auto make_runner = [&] { return BlockRunner(prepared, sources, context, list); };
+  run_pair_chunks(targets, context, results, make_runner);
 }
 
 }  // namespace seiche::exec

@@ -63,6 +63,15 @@ ResolvedLoads resolve_loads(const std::vector<plan::Instruction>& code, StageCon
   return loads;
 }
 
+int stage_threads(const PreparedCode& prepared, int threads, std::size_t count) {
+  for (const plan::Instruction& in : prepared.block_code)
+    if (in.op == plan::OpCode::Data1 || in.op == plan::OpCode::Data2 ||
+        in.op == plan::OpCode::Data3)
+      return threads;
+  const std::size_t wanted = std::max<std::size_t>(1, count / kParticlesPerThread);
+  return static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), wanted));
+}
+
 void run_pointwise_stage(const plan::Stage& stage, const PreparedCode& prepared,
                          StageContext& context) {
   const ResolvedLoads loads = resolve_loads(prepared.block_code, context);
@@ -72,7 +81,7 @@ void run_pointwise_stage(const plan::Stage& stage, const PreparedCode& prepared,
   const std::size_t set_begin = context.store.set_begin(stage.set);
   const std::size_t set_end = context.store.set_end(stage.set);
 
-#pragma omp parallel num_threads(context.threads)
+#pragma omp parallel num_threads(stage_threads(prepared, context.threads, set_end - set_begin))
   {
     std::size_t begin = 0, end = 0;
     slice(set_begin, set_end, omp_get_thread_num(), omp_get_num_threads(), begin, end);

@@ -53,7 +53,7 @@ void run_reduction_stage(const plan::Stage& stage, const PreparedCode& prepared,
   const plan::ReductionKind kind = stage.reduction;
   std::vector<double> chunk_result(chunks, identity(kind));
 
-#pragma omp parallel num_threads(context.threads)
+#pragma omp parallel num_threads(stage_threads(prepared, context.threads, count))
   {
     std::size_t chunk_begin = 0, chunk_end = 0;
     slice(0, chunks, omp_get_thread_num(), omp_get_num_threads(), chunk_begin, chunk_end);

@@ -34,6 +34,15 @@ void run_scalar_stage(const plan::Stage& stage, StageContext& context);
 /// per stage, when the backend prepares it.
 void check_stage(const plan::Stage& stage, const StageContext& context);
 
+/// Threads for a pointwise or reduction stage over `count` particles: one per
+/// kParticlesPerThread, at least one, at most `threads`. Below that, waking another thread costs
+/// more than its share of the work (the flagship's pointwise stages, 4408 particles of about 15
+/// operations: 25 us on one thread, 39 us on two). A stage that calls a data function (a raster,
+/// the fetch) takes every thread: its cost per particle is not a few operations. The results do
+/// not depend on the thread count.
+constexpr std::size_t kParticlesPerThread = 8192;
+int stage_threads(const PreparedCode& prepared, int threads, std::size_t count);
+
 /// The particle range [begin, end) of `part` of `parts` equal slices of [first, last).
 inline void slice(std::size_t first, std::size_t last, int part, int parts, std::size_t& begin,
                   std::size_t& end) {

@@ -75,6 +75,20 @@ const char* opcode_name(OpCode op) {
   return "?";
 }
 
+std::vector<const Program*> plan_programs(const Plan& plan) {
+  std::vector<const Program*> programs;
+  for (const Program& program : plan.region_tests) programs.push_back(&program);
+  for (const auto* groups : {&plan.initial, &plan.groups})
+    for (const GroupPlan& group : *groups) {
+      programs.push_back(&group.body);
+      programs.push_back(&group.until);
+    }
+  programs.push_back(&plan.time_step);
+  programs.push_back(&plan.output_only);
+  for (const auto& [name, program] : plan.diagnostics) programs.push_back(&program);
+  return programs;
+}
+
 int Plan::find_field(const std::string& name) const {
   for (std::size_t k = 0; k < fields.size(); ++k)
     if (fields[k].name == name) return static_cast<int>(k);

@@ -43,6 +43,10 @@ const KernelEntry& entry(KernelId id) {
 
 }  // namespace
 
+const kernel_detail::KernelEntry& kernel_detail::kernel_entry(KernelId id) {
+  return entry(id);
+}
+
 const std::vector<KernelInfo>& kernel_registry() {
   return registry().infos;
 }

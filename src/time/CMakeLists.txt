@@ -11,6 +11,7 @@ add_library(seiche_time
   track_recorder.cpp
   simulation.cpp
   run_profile.cpp
+  backend_choice.cpp
 )
 target_include_directories(seiche_time PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(seiche_time PUBLIC seiche_core seiche_particles seiche_expr seiche_exec seiche_io)

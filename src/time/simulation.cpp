@@ -78,6 +78,7 @@ bool Simulation::set_up(DiagnosticSink& diagnostics) {
   // The initial state before anything is written: a data function (a raster) without a value
   // there is an invalid case (exit code 2), and the output folder is not made.
   if (!restart && !run_initial_groups(diagnostics)) return false;
+  if (!install_backend(diagnostics)) return false;
   if (!open_output(frames_written, checkpoint ? &*checkpoint : nullptr, diagnostics)) return false;
   log_run_header(restart, diagnostics);
   if (!restart) note_capped_groups(nullptr);
@@ -261,6 +262,7 @@ void Simulation::log_run_header(bool restart, const DiagnosticSink& diagnostics)
   for (int s = 0; s < store_->set_count(); ++s)
     log("particle set '" + store_->set_name(s) + "': " +
         std::to_string(store_->set_end(s) - store_->set_begin(s)) + " particles");
+  log(backend_line_);
   log("plan:\n" + plan_.describe());
   for (const auto& [column, reason] : output_->absent_diagnostics())
     log("diagnostics.csv: column " + column + " is empty: " + reason);
@@ -282,6 +284,16 @@ bool Simulation::run_initial_groups(DiagnosticSink& diagnostics) {
     return false;
   }
   return true;
+}
+
+bool Simulation::install_backend(DiagnosticSink& diagnostics) {
+  std::string problem;
+  const std::optional<double> step = requested_step(problem);
+  double steps = step ? std::max(schedule_.stop_time() - time_, 0.0) / *step : 0.0;
+  if (options_.max_steps >= 0) steps = std::min(steps, static_cast<double>(options_.max_steps));
+  backend_line_ = choose_backend(options_.backend, steps * static_cast<double>(store_->real_count()),
+                                 plan_, *executor_, diagnostics);
+  return !diagnostics.has_errors();
 }
 
 void Simulation::log(const std::string& text) {

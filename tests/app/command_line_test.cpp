@@ -21,7 +21,8 @@ std::string parse_error(const std::vector<std::string>& arguments) {
 TEST(CommandLine, RunWithEveryOption) {
   const CommandLine line =
       parse_ok({"run", "lake.xml", "-o", "results", "--set", "dx=10", "--set=wx=-5", "--threads",
-                "2", "--end-time", "3600", "--max-steps=50", "--restart", "c.chk", "--quiet"});
+                "2", "--end-time", "3600", "--max-steps=50", "--restart", "c.chk", "--quiet",
+                "--backend", "bytecode"});
   EXPECT_EQ(line.command, Command::Run);
   EXPECT_EQ(line.case_file, "lake.xml");
   EXPECT_EQ(line.output_directory, "results");
@@ -33,6 +34,8 @@ TEST(CommandLine, RunWithEveryOption) {
   EXPECT_EQ(line.max_steps, 50);
   EXPECT_EQ(line.restart, "c.chk");
   EXPECT_TRUE(line.quiet);
+  EXPECT_EQ(line.backend, time::BackendRequest::Bytecode);
+  EXPECT_EQ(parse_ok({"run", "lake.xml", "--backend=native"}).backend, time::BackendRequest::Native);
 }
 
 TEST(CommandLine, OptionsMayComeBeforeTheCaseFile) {
@@ -42,6 +45,7 @@ TEST(CommandLine, OptionsMayComeBeforeTheCaseFile) {
   EXPECT_EQ(line.threads, 0);  // all cores
   EXPECT_FALSE(line.end_time.has_value());
   EXPECT_FALSE(line.max_steps.has_value());
+  EXPECT_EQ(line.backend, time::BackendRequest::Auto);
 }
 
 TEST(CommandLine, CheckVersionAndHelp) {
@@ -83,6 +87,10 @@ TEST(CommandLine, BadArgumentsGiveAClearMessage) {
       {{"run", "a.xml", "--set", "=3"}, "NAME=VALUE"},
       {{"run", "a.xml", "--set"}, "needs a value"},
       {{"run", "a.xml", "--quiet=yes"}, "takes no value"},
+      {{"run", "a.xml", "--backend", "fast"},
+       "'--backend fast': unknown backend (allowed: 'auto', 'bytecode' or 'native')"},
+      {{"run", "a.xml", "--backend", "nativ"}, "did you mean 'native'"},
+      {{"run", "a.xml", "--backend"}, "needs a value"},
       {{"check", "a.xml", "--threads", "2"}, "unknown option '--threads' for 'seiche check'"},
       {{"--version", "extra"}, "no further arguments"},
   };

@@ -18,3 +18,7 @@ seiche_add_test(time_registered_kernel_test SOURCES registered_kernel_test.cpp
 set_source_files_properties(registered_kernel_test.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
 seiche_add_test(time_run_profile_test SOURCES run_profile_test.cpp LIBS seiche_time seiche_case)
+seiche_add_test(time_native_backend_bitwise_test SOURCES native_backend_bitwise_test.cpp
+  LIBS seiche_time seiche_case)
+seiche_add_test(time_native_backend_choice_test SOURCES native_backend_choice_test.cpp
+  LIBS seiche_time seiche_case)

@@ -44,11 +44,13 @@ inline FinishedRun run_on_model(const std::string& case_name, const std::string&
   return finished;
 }
 
-/// The same steps, the same diagnostics.csv bytes, and bitwise the same ids, positions and
-/// values of every field `b`'s model declares, particle by particle in store order.
-inline void expect_same_run(const FinishedRun& a, const FinishedRun& b) {
+/// The same steps (more than `min_steps`), the same diagnostics.csv bytes, and bitwise the same
+/// ids, positions and values of every field `b`'s model declares (at least `min_components`
+/// components), particle by particle in store order.
+inline void expect_same_run(const FinishedRun& a, const FinishedRun& b,
+                            std::uint64_t min_steps = 100, int min_components = 10) {
   ASSERT_TRUE(a.simulation && b.simulation);
-  EXPECT_GT(b.simulation->step(), 100u);
+  EXPECT_GT(b.simulation->step(), min_steps);
   EXPECT_EQ(a.simulation->step(), b.simulation->step());
   ASSERT_FALSE(a.diagnostics.empty());
   EXPECT_EQ(a.diagnostics, b.diagnostics);
@@ -67,7 +69,7 @@ inline void expect_same_run(const FinishedRun& a, const FinishedRun& b) {
   }
   for (int c = 0; c < sb.dimension(); ++c)
     EXPECT_EQ(std::memcmp(sa.component(sa.position(), c), sb.component(sb.position(), c), bytes), 0);
-  EXPECT_GE(compared, 10);
+  EXPECT_GE(compared, min_components);
 }
 
 }  // namespace seiche::test

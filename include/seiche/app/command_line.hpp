@@ -5,6 +5,7 @@
 ///
 ///   seiche run CASE.xml [-o DIR] [--set NAME=VALUE]... [--threads N] [--end-time T]
 ///              [--max-steps N] [--restart CHECKPOINT] [--quiet] [--profile]
+///              [--backend auto|bytecode|native]
 ///   seiche check CASE.xml [--set NAME=VALUE]...
 ///   seiche --version | --help
 /// Options take their value as the next argument or after '=' (`--threads=2`).
@@ -13,6 +14,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "seiche/time/backend_choice.hpp"
 
 namespace seiche::app {
 
@@ -31,6 +34,7 @@ struct CommandLine {
   std::optional<int> keep_checkpoints;  ///< --keep-checkpoints N; unset: 2
   bool quiet = false;
   bool profile = false;  ///< --profile: print the run's profile table at the end
+  time::BackendRequest backend = time::BackendRequest::Auto;  ///< --backend
 };
 
 struct ParsedCommandLine {

@@ -23,6 +23,7 @@
 /// prepared at each run).
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -78,6 +79,23 @@ class Backend {
 /// reductions are taken over fixed chunks, so every result is the same for any thread count.
 /// A malformed stage (e.g. a kernel op in a pointwise stage) throws std::logic_error.
 std::unique_ptr<Backend> make_bytecode_backend();
+
+/// How make_native_backend went.
+struct NativeBackendReport {
+  int native_stages = 0;    ///< pair stages that run generated code
+  int bytecode_stages = 0;  ///< pair stages left to the bytecode (a data function call)
+  bool from_cache = false;  ///< the library was compiled by an earlier run
+  double compile_seconds = 0.0;
+  std::string library;  ///< the shared library's path
+  std::string failure;  ///< why there is no native backend (empty when there is one)
+};
+
+/// The native backend: every pair stage of `plan` written out as C++ (src/exec/native_source.hpp),
+/// compiled once with the system compiler into a cached shared library and loaded; pointwise,
+/// reduction and scalar stages, and pair stages it cannot write, run on the bytecode. Its values
+/// are bitwise those of the bytecode backend. Null, with report.failure saying why, when the
+/// library cannot be built or loaded.
+std::unique_ptr<Backend> make_native_backend(const plan::Plan& plan, NativeBackendReport& report);
 
 class Executor {
  public:

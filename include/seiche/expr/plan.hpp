@@ -157,6 +157,10 @@ struct Plan {
   std::string describe() const;
 };
 
+/// Every program of the plan: region tests, the initial and step groups' bodies and tests, the
+/// time step, the output-only fields and the diagnostics.
+std::vector<const Program*> plan_programs(const Plan& plan);
+
 constexpr int kTimeSlot = 0;
 constexpr int kTimeStepSlot = 1;
 

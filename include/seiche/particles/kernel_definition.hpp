@@ -124,6 +124,9 @@ KernelEntry wendland_c4_entry();
 KernelEntry cubic_spline_entry();
 KernelEntry quintic_spline_entry();
 
+/// The registry's entry of a kernel (its batch functions), e.g. for generated code to call.
+const KernelEntry& kernel_entry(KernelId id);
+
 }  // namespace seiche::kernel_detail
 
 namespace seiche {

@@ -29,6 +29,7 @@
 #include "seiche/io/run_log.hpp"
 #include "seiche/particles/boundary.hpp"
 #include "seiche/particles/particle_store.hpp"
+#include "seiche/time/backend_choice.hpp"
 #include "seiche/time/failure_check.hpp"
 #include "seiche/time/integrator.hpp"
 #include "seiche/time/output_schedule.hpp"
@@ -57,6 +58,8 @@ struct RunOptions {
   int reorder_every = 20;        ///< sort particles by cell every this many steps (0: never)
   /// --profile: time the phases and kinds of work (run_profile.hpp); run.log gets the table.
   bool profile = false;
+  /// --backend: how the stages are evaluated (backend_choice.hpp).
+  BackendRequest backend = BackendRequest::Auto;
 };
 
 enum class RunStatus {
@@ -151,6 +154,9 @@ class Simulation {
   /// The initial values and <initialise> groups; false (with an error) when a data function
   /// has no value at a particle.
   bool run_initial_groups(DiagnosticSink& diagnostics);
+  /// The evaluation backend (RunOptions::backend), with the steps the run is expected to take at
+  /// its first time step; false (with an error) when --backend native cannot be built.
+  bool install_backend(DiagnosticSink& diagnostics);
   std::optional<double> requested_step(std::string& problem);
   /// The state at t = 0 checked as after a step, and the fields given an <initial> value too
   /// (the limits on any of these fields with them).
@@ -188,6 +194,7 @@ class Simulation {
   std::uint64_t capped_warnings_logged_ = 0;
   RunProfile profile_;
   exec::ProfileClock::time_point run_start_{};
+  std::string backend_line_;  ///< run.log's line about the backend
 };
 
 /// \brief "finished at the end time", "stopped by --max-steps", ... for messages and the log.

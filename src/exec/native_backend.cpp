@@ -1,0 +1,105 @@
+/// \file
+/// \brief The native backend (executor.hpp, make_native_backend): the plan's pair stages as one
+/// generated translation unit, compiled once; everything else on the bytecode backend.
+#include <omp.h>
+
+#include <string>
+#include <unordered_map>
+
+#include "native_compiler.hpp"
+#include "native_pair_stage.hpp"
+#include "stage_runners.hpp"
+
+namespace seiche {
+namespace {
+
+struct PreparedNative final : PreparedStage {
+  const exec::NativePairStage* native = nullptr;
+};
+
+class NativeBackend final : public Backend {
+ public:
+  using Backend::run;
+
+  NativeBackend(std::shared_ptr<exec::NativeLibrary> library,
+                std::unordered_map<const plan::Stage*, exec::NativePairStage> stages)
+      : library_(std::move(library)), stages_(std::move(stages)) {}
+
+  std::unique_ptr<PreparedStage> prepare(const plan::Stage& stage,
+                                         const StageContext& context) override {
+    const auto native = stages_.find(&stage);
+    if (native == stages_.end()) return bytecode_->prepare(stage, context);
+    exec::check_stage(stage, context);
+    auto prepared = std::make_unique<PreparedNative>();
+    prepared->native = &native->second;
+    return prepared;
+  }
+
+  void run(const plan::Stage& stage, const PreparedStage& prepared,
+           StageContext& context) override {
+    const auto* native = dynamic_cast<const PreparedNative*>(&prepared);
+    if (native == nullptr) return bytecode_->run(stage, prepared, context);
+    StageContext resolved = context;
+    if (resolved.threads <= 0) resolved.threads = omp_get_max_threads();
+    exec::run_native_pair_stage(stage, *native->native, resolved, pair_results_);
+  }
+  const char* name() const override { return "native"; }
+
+ private:
+  std::shared_ptr<exec::NativeLibrary> library_;  ///< holds the functions' code
+  std::unordered_map<const plan::Stage*, exec::NativePairStage> stages_;
+  std::unique_ptr<Backend> bytecode_ = make_bytecode_backend();
+  std::vector<std::vector<double>> pair_results_;
+};
+
+bool is_native_candidate(const plan::Stage& stage) {
+  return stage.kind == plan::Stage::Kind::Pair;
+}
+
+}  // namespace
+
+std::unique_ptr<Backend> make_native_backend(const plan::Plan& plan, NativeBackendReport& report) {
+  report = NativeBackendReport{};
+  std::unordered_map<const plan::Stage*, exec::NativePairStage> stages;
+  std::unordered_map<const plan::Stage*, std::string> function_names;
+  std::string source = exec::native_prelude();
+  for (const plan::Program* program : plan::plan_programs(plan))
+    for (const plan::Stage& stage : program->stages) {
+      if (!is_native_candidate(stage)) continue;
+      exec::NativePairStage native;
+      native.code = exec::prepare_code(stage);
+      const std::string name = "seiche_pair_stage_" + std::to_string(stages.size());
+      const std::optional<std::string> text =
+          exec::native_pair_source(native.code, name, native.bindings);
+      if (!text) {
+        ++report.bytecode_stages;
+        continue;
+      }
+      source += "\n" + *text;
+      native.kernels = exec::native_kernel_functions(native.bindings, plan.dimension);
+      function_names.emplace(&stage, name);
+      stages.emplace(&stage, std::move(native));
+    }
+  if (stages.empty())  // nothing to compile: every stage runs on the bytecode
+    return std::make_unique<NativeBackend>(nullptr, std::move(stages));
+  exec::NativeBuild build = exec::build_native_library(source);
+  report.library = build.path;
+  report.from_cache = build.from_cache;
+  report.compile_seconds = build.compile_seconds;
+  if (!build.library) {
+    report.failure = build.failure;
+    return nullptr;
+  }
+  for (auto& [stage, native] : stages) {
+    native.function = reinterpret_cast<exec::NativePairFunction>(
+        build.library->symbol(function_names.at(stage)));
+    if (native.function == nullptr) {
+      report.failure = "the library " + build.path + " lacks " + function_names.at(stage);
+      return nullptr;
+    }
+  }
+  report.native_stages = static_cast<int>(stages.size());
+  return std::make_unique<NativeBackend>(std::move(build.library), std::move(stages));
+}
+
+}  // namespace seiche

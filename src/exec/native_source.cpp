@@ -1,0 +1,376 @@
+/// \file
+/// \brief Writes a pair stage's prepared code as a C++ function (native_source.hpp).
+///
+/// The prepared code reuses registers; the writer gives every value it computes a name of its own
+/// (v<k> for the k-th instruction), so the function is straight-line code the C++ compiler keeps in
+/// registers. The code is cut into segments at each kernel operation; a value read in a later
+/// segment than its own, a kernel's distance and per-pair radius, and every stored value are also
+/// written to an array of the chunk's lanes (A<k>), which the later code reads.
+#include "native_source.hpp"
+
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace seiche::exec {
+namespace {
+
+using plan::OpCode;
+
+/// Lanes of one inner loop: a particle's neighbours are taken this many at a time.
+constexpr int kChunkLanes = 64;
+
+/// A value of the generated code.
+struct Value {
+  std::string name;    ///< its C++ variable (or expression: a field at i, a uniform)
+  int segment = -1;    ///< the segment that computes it; -1: known before any (i or uniform)
+  bool array = false;  ///< also kept in the array A<name> over the chunk's lanes
+};
+
+/// One operand as the generated code reads it.
+struct Operand {
+  int value = -1;    ///< index into the values, or -1 for a field read at j
+  std::string text;  ///< the field read at j (f<slot>[j])
+};
+
+/// One emitted instruction of the prepared code.
+struct Step {
+  std::size_t code_index = 0;
+  int segment = 0;
+  std::vector<Operand> operands;
+  std::vector<int> outputs;  ///< values it writes (the pair distance writes its components too)
+};
+
+/// prefix followed by a number (v12, fi3, u7).
+std::string numbered(const char* prefix, std::size_t number) {
+  std::string name(prefix);
+  name += std::to_string(number);
+  return name;
+}
+
+/// The C++ text of one opcode applied to operand texts (the meaning of arithmetic.cpp).
+std::optional<std::string> operation_text(OpCode op, const std::vector<std::string>& o) {
+  const auto call = [&](const char* function) {
+    std::string text = std::string(function) + "(" + o[0];
+    for (std::size_t k = 1; k < o.size(); ++k) text += ", " + o[k];
+    return text + ")";
+  };
+  const auto infix = [&](const char* symbol) { return o[0] + " " + symbol + " " + o[1]; };
+  const auto truth = [&](const std::string& condition) {
+    return "(" + condition + " ? 1.0 : 0.0)";
+  };
+  switch (op) {
+    case OpCode::Add: return infix("+");
+    case OpCode::Subtract: return infix("-");
+    case OpCode::Multiply: return infix("*");
+    case OpCode::Divide: return infix("/");
+    case OpCode::Power: return call("std::pow");
+    case OpCode::Negate: return "-" + o[0];
+    case OpCode::Less: return truth(infix("<"));
+    case OpCode::LessEqual: return truth(infix("<="));
+    case OpCode::Greater: return truth(infix(">"));
+    case OpCode::GreaterEqual: return truth(infix(">="));
+    case OpCode::Equal: return truth(infix("=="));
+    case OpCode::NotEqual: return truth(infix("!="));
+    case OpCode::And: return truth(o[0] + " != 0 && " + o[1] + " != 0");
+    case OpCode::Or: return truth(o[0] + " != 0 || " + o[1] + " != 0");
+    case OpCode::Select: return "(" + o[0] + " != 0 ? " + o[1] + " : " + o[2] + ")";
+    case OpCode::Minimum: return call("std::min");
+    case OpCode::Maximum: return call("std::max");
+    case OpCode::Abs: return call("S::abs");
+    case OpCode::Sign: return call("S::sign");
+    case OpCode::Rint: return call("S::rint");
+    case OpCode::Sqrt: return call("std::sqrt");
+    case OpCode::Exp: return call("std::exp");
+    case OpCode::Log: return call("std::log");
+    case OpCode::Log2: return call("S::log2");
+    case OpCode::Log10: return call("std::log10");
+    case OpCode::Sin: return call("std::sin");
+    case OpCode::Cos: return call("std::cos");
+    case OpCode::Tan: return call("std::tan");
+    case OpCode::Asin: return call("std::asin");
+    case OpCode::Acos: return call("std::acos");
+    case OpCode::Atan: return call("std::atan");
+    case OpCode::Sinh: return call("std::sinh");
+    case OpCode::Cosh: return call("std::cosh");
+    case OpCode::Tanh: return call("std::tanh");
+    case OpCode::Asinh: return call("S::asinh");
+    case OpCode::Acosh: return call("S::acosh");
+    case OpCode::Atanh: return call("S::atanh");
+    case OpCode::Atan2: return call("std::atan2");
+    case OpCode::Minmod: return call("S::minmod");
+    default: return std::nullopt;  // loads, kernels and data calls are written elsewhere
+  }
+}
+
+class PairSourceWriter {
+ public:
+  PairSourceWriter(const PreparedCode& prepared, NativeBindings& bindings)
+      : prepared_(prepared), bindings_(bindings),
+        register_value_(static_cast<std::size_t>(prepared.register_count), -1) {}
+
+  std::optional<std::string> write(const std::string& function_name) {
+    for (const auto& [reg, value] : prepared_.constants) bind_uniform(reg);
+    for (const auto& [reg, slot] : prepared_.scalar_loads) bind_uniform(reg);
+    for (std::size_t k = 0; k < prepared_.block_code.size(); ++k)
+      if (!trace(k)) return std::nullopt;
+    for (std::uint16_t reg : prepared_.store_registers) {
+      const int value = register_value_[reg];
+      if (value < 0 || values_[value].segment < 0) return std::nullopt;  // a store of a uniform
+      values_[value].array = true;
+      stored_.push_back(value);
+    }
+    return function_text(function_name);
+  }
+
+ private:
+  void bind_uniform(std::uint16_t reg) {
+    register_value_[reg] = add_value(numbered("u", reg), -1);
+    uniforms_.push_back(reg);
+  }
+
+  int add_value(std::string name, int segment) {
+    values_.push_back(Value{std::move(name), segment, false});
+    return static_cast<int>(values_.size()) - 1;
+  }
+
+  int field_slot(int field, int component) {
+    const auto key = std::make_pair(field, component);
+    const auto [at, added] = slots_.try_emplace(key, static_cast<int>(bindings_.fields.size()));
+    if (added) bindings_.fields.push_back(key);
+    return at->second;
+  }
+
+  /// The field at i: a per-particle constant fi<slot>.
+  int field_at_i(int field, int component) {
+    const int slot = field_slot(field, component);
+    read_at_i_.emplace(slot);
+    return add_value(numbered("fi", static_cast<std::size_t>(slot)), -1);
+  }
+
+  Operand operand(std::size_t k, int o) {
+    const plan::Instruction& in = prepared_.block_code[k];
+    const FusedOperands& fused = prepared_.fused[k];
+    if (o < 2 && fused.source[o] == OperandSource::FieldAtI)
+      return Operand{field_at_i(fused.field[o], fused.component[o]), {}};
+    if (o < 2 && fused.source[o] == OperandSource::FieldAtJ)
+      return Operand{-1, numbered("f", static_cast<std::size_t>(field_slot(fused.field[o], fused.component[o]))) + "[j]"};
+    const std::uint16_t reg = o == 0 ? in.a : (o == 1 ? in.b : in.c);
+    return Operand{register_value_[reg], {}};
+  }
+
+  /// Records instruction k: its operands' values and the values it writes.
+  bool trace(std::size_t k) {
+    const plan::Instruction& in = prepared_.block_code[k];
+    const FusedOperands& fused = prepared_.fused[k];
+    Step step{k, segment_, {}, {}};
+    const std::string name = numbered("v", k);
+    if (fused.distance_dimension > 0) {
+      const std::uint16_t component_reg[3] = {in.a, in.b, in.c};
+      for (int c = 0; c < fused.distance_dimension; ++c) {
+        field_at_i(fused.field[0], c);
+        const int value = add_value(name + "_" + std::to_string(c), segment_);
+        step.outputs.push_back(value);
+        register_value_[component_reg[c]] = value;
+      }
+    } else if (in.op == OpCode::LoadField) {
+      register_value_[in.dst] = field_at_i(in.field, in.component);
+      return true;  // nothing to compute per pair
+    } else if (in.op == OpCode::LoadId) {
+      uses_id_ = true;
+      register_value_[in.dst] = add_value("id_i", -1);
+      return true;
+    } else if (in.op == OpCode::Data1 || in.op == OpCode::Data2 || in.op == OpCode::Data3 ||
+               in.op == OpCode::Constant || in.op == OpCode::LoadScalar) {
+      return false;
+    } else {
+      if (in.op == OpCode::LoadFieldJ) field_slot(in.field, in.component);
+      const int count = in.op == OpCode::LoadFieldJ ? 0 : plan::operand_count(in.op);
+      for (int o = 0; o < count; ++o) {
+        step.operands.push_back(operand(k, o));
+        if (step.operands.back().value < 0 && step.operands.back().text.empty()) return false;
+      }
+    }
+    const bool kernel = in.op == OpCode::KernelValue || in.op == OpCode::KernelGradientFactor;
+    const int value = add_value(name, kernel ? segment_ + 1 : segment_);
+    step.outputs.push_back(value);
+    if (kernel) {
+      values_[value].array = true;  // the batch function writes the array
+      if (!mark_kernel_inputs(step)) return false;
+      ++segment_;
+    }
+    for (const Operand& used : step.operands)
+      if (used.value >= 0 && values_[used.value].segment >= 0 &&
+          values_[used.value].segment < step.segment)
+        values_[used.value].array = true;
+    register_value_[in.dst] = value;
+    steps_.push_back(std::move(step));
+    return true;
+  }
+
+  /// A kernel reads its distance from an array, its radius from an array or a per-particle value.
+  bool mark_kernel_inputs(const Step& step) {
+    const Operand& distance = step.operands[0];
+    const Operand& radius = step.operands[1];
+    if (distance.value < 0 || values_[distance.value].segment < 0) return false;
+    values_[distance.value].array = true;
+    if (radius.value < 0) return false;  // a radius gathered at j is not fused (prepared_code)
+    if (values_[radius.value].segment >= 0) values_[radius.value].array = true;
+    return true;
+  }
+
+  std::string read(const Operand& operand, int segment) const {
+    if (operand.value < 0) return operand.text;
+    const Value& value = values_[operand.value];
+    if (value.segment >= 0 && (value.segment < segment || is_kernel_output(operand.value)))
+      return "A" + value.name + "[l]";
+    return value.name;
+  }
+
+  bool is_kernel_output(int value) const { return kernel_outputs_.count(value) > 0; }
+
+  std::string function_text(const std::string& function_name) {
+    for (const Step& step : steps_)
+      if (is_kernel(step)) kernel_outputs_.insert(step.outputs[0]);
+    std::ostringstream out;
+    out << "extern \"C\" void " << function_name
+        << "(const double* const* field, const double* uniform, const std::uint64_t* offsets,\n"
+           "    const std::uint32_t* neighbours, const std::uint64_t* ids, double* const* sums,\n"
+           "    const void* const* kernels, std::size_t begin, std::size_t end) {\n";
+    for (std::size_t s = 0; s < bindings_.fields.size(); ++s)
+      out << "  const double* const f" << s << " = field[" << s << "];\n";
+    for (std::uint16_t reg : uniforms_)
+      out << "  const double u" << reg << " = uniform[" << reg << "];\n";
+    write_kernel_pointers(out);
+    out << "  for (std::size_t i = begin; i < end; ++i) {\n";
+    for (int slot : read_at_i_) out << "    const double fi" << slot << " = f" << slot << "[i];\n";
+    if (uses_id_) out << "    const double id_i = static_cast<double>(ids[i]);\n";
+    for (std::size_t s = 0; s < stored_.size(); ++s) out << "    double s" << s << " = 0.0;\n";
+    out << "    const std::uint64_t last = offsets[i + 1];\n"
+           "    for (std::uint64_t first = offsets[i]; first < last; first += "
+        << kChunkLanes << ") {\n"
+        << "      const int n = static_cast<int>(last - first < " << kChunkLanes
+        << " ? last - first : " << kChunkLanes << ");\n"
+        << "      const std::uint32_t* const nb = neighbours + first;\n";
+    for (const Value& value : values_)
+      if (value.array) out << "      double A" << value.name << "[" << kChunkLanes << "];\n";
+    write_segments(out);
+    out << "      for (int l = 0; l < n; ++l) {\n";
+    for (std::size_t s = 0; s < stored_.size(); ++s)
+      out << "        s" << s << " += A" << values_[stored_[s]].name << "[l];\n";
+    out << "      }\n    }\n";
+    for (std::size_t s = 0; s < stored_.size(); ++s)
+      out << "    sums[" << s << "][i] = s" << s << ";\n";
+    out << "  }\n}\n";
+    return out.str();
+  }
+
+  bool is_kernel(const Step& step) const {
+    const OpCode op = prepared_.block_code[step.code_index].op;
+    return op == OpCode::KernelValue || op == OpCode::KernelGradientFactor;
+  }
+
+  void write_kernel_pointers(std::ostringstream& out) {
+    for (const Step& step : steps_) {
+      if (!is_kernel(step)) continue;
+      const plan::Instruction& in = prepared_.block_code[step.code_index];
+      const bool at_radius = values_[step.operands[1].value].segment < 0;
+      const std::size_t slot = bindings_.kernels.size();
+      bindings_.kernels.push_back({in.kernel, in.op == OpCode::KernelGradientFactor, at_radius});
+      out << "  const auto kernel" << slot << " = reinterpret_cast<"
+          << (at_radius ? "AtRadius" : "PerPair") << ">(kernels[" << slot << "]);\n";
+      kernel_slot_[step.code_index] = slot;
+    }
+  }
+
+  void write_segments(std::ostringstream& out) {
+    std::size_t next = 0;
+    for (int segment = 0; segment <= segment_; ++segment) {
+      std::ostringstream body;
+      bool reads_j = false;
+      for (; next < steps_.size() && steps_[next].segment == segment && !is_kernel(steps_[next]);
+           ++next)
+        reads_j = write_step(steps_[next], body) || reads_j;
+      if (!body.str().empty()) {
+        out << "#pragma omp simd\n      for (int l = 0; l < n; ++l) {\n";
+        if (reads_j) out << "        const std::uint32_t j = nb[l];\n";
+        out << body.str() << "      }\n";
+      }
+      if (next < steps_.size() && is_kernel(steps_[next])) write_kernel_call(steps_[next++], out);
+    }
+  }
+
+  /// One instruction in its segment's loop; true when it reads a field at j.
+  bool write_step(const Step& step, std::ostringstream& body) {
+    const plan::Instruction& in = prepared_.block_code[step.code_index];
+    const FusedOperands& fused = prepared_.fused[step.code_index];
+    bool reads_j = false;
+    if (fused.distance_dimension > 0) {
+      const Value& root = values_[step.outputs.back()];
+      for (int c = 0; c < fused.distance_dimension; ++c) {
+        const int slot = field_slot(fused.field[0], c);
+        const std::string& component = values_[step.outputs[c]].name;
+        body << "        const double " << component << " = fi" << slot << " - f" << slot
+             << "[j];\n";
+        if (c == 0)
+          body << "        double " << root.name << "_s = " << component << " * " << component
+               << ";\n";
+        else
+          body << "        " << root.name << "_s = " << root.name << "_s + " << component << " * "
+               << component << ";\n";
+      }
+      body << "        const double " << root.name << " = std::sqrt(" << root.name << "_s);\n";
+      reads_j = true;
+    } else if (in.op == OpCode::LoadFieldJ) {
+      body << "        const double " << values_[step.outputs[0]].name << " = f"
+           << field_slot(in.field, in.component) << "[j];\n";
+      reads_j = true;
+    } else {
+      std::vector<std::string> texts;
+      for (const Operand& used : step.operands) {
+        texts.push_back(read(used, step.segment));
+        reads_j = reads_j || used.value < 0;
+      }
+      body << "        const double " << values_[step.outputs[0]].name << " = "
+           << *operation_text(in.op, texts) << ";\n";
+    }
+    for (int value : step.outputs)
+      if (values_[value].array && !is_kernel_output(value))
+        body << "        A" << values_[value].name << "[l] = " << values_[value].name << ";\n";
+    return reads_j;
+  }
+
+  void write_kernel_call(const Step& step, std::ostringstream& out) {
+    const std::size_t slot = kernel_slot_.at(step.code_index);
+    const std::string radius = bindings_.kernels[slot].at_radius
+                                   ? values_[step.operands[1].value].name
+                                   : "A" + values_[step.operands[1].value].name;
+    out << "      kernel" << slot << "(A" << values_[step.operands[0].value].name << ", " << radius
+        << ", A" << values_[step.outputs[0]].name << ", n);\n";
+  }
+
+  const PreparedCode& prepared_;
+  NativeBindings& bindings_;
+  std::vector<int> register_value_;  ///< per prepared register: the value it holds now
+  std::vector<Value> values_;
+  std::vector<Step> steps_;
+  std::vector<std::uint16_t> uniforms_;
+  std::vector<int> stored_;  ///< the value of each store
+  std::map<std::pair<int, int>, int> slots_;
+  std::set<int> read_at_i_;
+  std::set<int> kernel_outputs_;
+  std::map<std::size_t, std::size_t> kernel_slot_;
+  bool uses_id_ = false;
+  int segment_ = 0;
+};
+
+}  // namespace
+
+std::optional<std::string> native_pair_source(const PreparedCode& prepared,
+                                              const std::string& function_name,
+                                              NativeBindings& bindings) {
+  bindings = NativeBindings{};
+  return PairSourceWriter(prepared, bindings).write(function_name);
+}
+
+}  // namespace seiche::exec

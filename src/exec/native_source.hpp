@@ -1,0 +1,63 @@
+#pragma once
+/// \file
+/// \brief The native backend's code generator: a pair stage's prepared bytecode written out as one
+/// C++ function (native_backend.cpp compiles it with the system compiler and loads it).
+///
+/// The function does, particle by particle, what the bytecode's block loops do: the same
+/// operations on the same operands in the same order (the values are bitwise those of the
+/// bytecode; the compiler runs with -ffp-contract=off), each store summed over j in list order.
+/// What differs is where the values live: a pair's values stay in CPU registers through one loop
+/// over a particle's neighbours (vectorised by the compiler, `omp simd`), instead of one pass over
+/// a block of memory per instruction. The loop is cut at each kernel operation, which calls the
+/// kernel's own batch function (the registry's, whatever kernel the case names): a value that
+/// crosses a cut is kept in an array of the chunk's lanes.
+///
+/// The generated function's signature (NativePairFunction):
+///   void f(const double* const* field,     // the arrays NativeBindings::fields names
+///          const double* uniform,          // uniform[reg]: the prepared code's uniform registers
+///          const std::uint64_t* offsets,   // the CSR neighbour list
+///          const std::uint32_t* neighbours,
+///          const std::uint64_t* ids,       // stable particle ids (LoadId)
+///          double* const* sums,            // sums[s][i]: store s of particle i
+///          const void* const* kernels,     // NativeBindings::kernels' batch functions
+///          std::size_t begin, std::size_t end)   // particles [begin, end)
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "prepared_code.hpp"
+#include "seiche/particles/kernel.hpp"
+
+namespace seiche::exec {
+
+using NativePairFunction = void (*)(const double* const* field, const double* uniform,
+                                    const std::uint64_t* offsets, const std::uint32_t* neighbours,
+                                    const std::uint64_t* ids, double* const* sums,
+                                    const void* const* kernels, std::size_t begin,
+                                    std::size_t end);
+
+/// What a generated function reads, in the order of its argument arrays.
+struct NativeBindings {
+  std::vector<std::pair<int, int>> fields;  ///< field[k]: (plan field, component)
+  struct KernelCall {
+    KernelId kernel = KernelId::WendlandC2;
+    bool gradient = false;   ///< KernelGradientFactor, else KernelValue
+    bool at_radius = false;  ///< one radius per particle i, else one per pair
+  };
+  std::vector<KernelCall> kernels;  ///< kernels[k]
+};
+
+/// The C++ source of `function_name` for a pair stage and its prepared code, or nullopt when the
+/// stage uses what the generator does not write (a data function call); the bytecode runs it
+/// then. Fills `bindings`.
+std::optional<std::string> native_pair_source(const PreparedCode& prepared,
+                                              const std::string& function_name,
+                                              NativeBindings& bindings);
+
+/// The text every generated translation unit starts with: includes and Seiche's scalar functions
+/// (seiche/expr/scalar_functions.hpp, the same definitions the bytecode calls).
+const std::string& native_prelude();
+
+}  // namespace seiche::exec

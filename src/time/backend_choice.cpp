@@ -1,0 +1,51 @@
+/// \file
+/// \brief seiche run --backend (backend_choice.hpp).
+#include "seiche/time/backend_choice.hpp"
+
+#include <cstdio>
+
+namespace seiche::time {
+namespace {
+
+std::string seconds_text(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f s", seconds);
+  return text;
+}
+
+std::string native_line(const NativeBackendReport& report) {
+  if (report.native_stages == 0)
+    return "backend: native, no pair stage to compile (" +
+           std::to_string(report.bytecode_stages) + " on the bytecode)";
+  std::string line = "backend: native, " + std::to_string(report.native_stages) +
+                     " pair stages in " + report.library;
+  line += report.from_cache ? " (from the cache)" : " (compiled in " + seconds_text(report.compile_seconds) + ")";
+  if (report.bytecode_stages > 0)
+    line += "; " + std::to_string(report.bytecode_stages) + " pair stages on the bytecode";
+  return line;
+}
+
+}  // namespace
+
+std::string choose_backend(BackendRequest request, double expected_particle_steps,
+                           const plan::Plan& plan, Executor& executor,
+                           DiagnosticSink& diagnostics) {
+  if (request == BackendRequest::Bytecode) return "backend: bytecode (--backend bytecode)";
+  if (request == BackendRequest::Auto && expected_particle_steps < kAutoNativeParticleSteps)
+    return "backend: bytecode (auto: a short run, " +
+           std::to_string(static_cast<long long>(expected_particle_steps)) +
+           " particle-steps expected)";
+  NativeBackendReport report;
+  std::unique_ptr<Backend> native = make_native_backend(plan, report);
+  if (!native) {
+    if (request == BackendRequest::Native) {
+      diagnostics.error({}, "--backend native: " + report.failure);
+      return {};
+    }
+    return "backend: bytecode (auto: no native backend: " + report.failure + ")";
+  }
+  executor.set_backend(std::move(native));
+  return native_line(report);
+}
+
+}  // namespace seiche::time
