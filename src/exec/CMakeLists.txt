@@ -9,8 +9,9 @@ add_library(seiche_exec
   scalar_stage.cpp
   bytecode_backend.cpp
   native_source.cpp
+  native_pointwise_source.cpp
   native_compiler.cpp
-  native_pair_stage.cpp
+  native_stages.cpp
   native_backend.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/native_prelude.cpp
   executor.cpp
@@ -25,12 +26,18 @@ target_compile_definitions(seiche_exec PUBLIC SEICHE_PROFILING=$<BOOL:${SEICHE_P
 # AVX-512F clone, GCC would otherwise fuse r_c * r_c + ... into multiply-adds and round
 # differently from the unfused chain.
 set_source_files_properties(pair_stage.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-# The native backend's generated code starts with Seiche's scalar functions (native_source.hpp):
-# the header's text, read when CMake configures (and again whenever it changes).
-set(scalar_functions ${PROJECT_SOURCE_DIR}/include/seiche/expr/scalar_functions.hpp)
-file(READ ${scalar_functions} SEICHE_SCALAR_FUNCTIONS)
-string(REPLACE "#pragma once" "" SEICHE_SCALAR_FUNCTIONS "${SEICHE_SCALAR_FUNCTIONS}")
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${scalar_functions})
+# The native backend's generated code starts with Seiche's scalar functions and the kernels'
+# helpers (native_source.hpp): the headers' text, read when CMake configures (and again whenever
+# they change).
+foreach(header IN ITEMS expr/scalar_functions particles/kernel_math)
+  set(path ${PROJECT_SOURCE_DIR}/include/seiche/${header}.hpp)
+  file(READ ${path} text)
+  string(REPLACE "#pragma once" "" text "${text}")
+  get_filename_component(stem ${header} NAME)
+  string(TOUPPER "SEICHE_${stem}" variable)
+  set(${variable} "${text}")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${path})
+endforeach()
 configure_file(native_prelude.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/native_prelude.cpp @ONLY)
 target_include_directories(seiche_exec PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The compiler the generated code is built with (SEICHE_NATIVE_CXX overrides it at run time).

@@ -3,18 +3,19 @@
 /// generated translation unit, compiled once; everything else on the bytecode backend.
 #include <omp.h>
 
+#include <optional>
 #include <string>
 #include <unordered_map>
 
 #include "native_compiler.hpp"
-#include "native_pair_stage.hpp"
+#include "native_stages.hpp"
 #include "stage_runners.hpp"
 
 namespace seiche {
 namespace {
 
 struct PreparedNative final : PreparedStage {
-  const exec::NativePairStage* native = nullptr;
+  const exec::NativeStage* native = nullptr;
 };
 
 class NativeBackend final : public Backend {
@@ -22,7 +23,7 @@ class NativeBackend final : public Backend {
   using Backend::run;
 
   NativeBackend(std::shared_ptr<exec::NativeLibrary> library,
-                std::unordered_map<const plan::Stage*, exec::NativePairStage> stages)
+                std::unordered_map<const plan::Stage*, exec::NativeStage> stages)
       : library_(std::move(library)), stages_(std::move(stages)) {}
 
   std::unique_ptr<PreparedStage> prepare(const plan::Stage& stage,
@@ -41,47 +42,62 @@ class NativeBackend final : public Backend {
     if (native == nullptr) return bytecode_->run(stage, prepared, context);
     StageContext resolved = context;
     if (resolved.threads <= 0) resolved.threads = omp_get_max_threads();
-    exec::run_native_pair_stage(stage, *native->native, resolved, pair_results_);
+    if (stage.kind == plan::Stage::Kind::Pair)
+      exec::run_native_pair_stage(stage, *native->native, resolved, pair_results_);
+    else
+      exec::run_native_pointwise_stage(stage, *native->native, resolved);
   }
   const char* name() const override { return "native"; }
 
  private:
   std::shared_ptr<exec::NativeLibrary> library_;  ///< holds the functions' code
-  std::unordered_map<const plan::Stage*, exec::NativePairStage> stages_;
+  std::unordered_map<const plan::Stage*, exec::NativeStage> stages_;
   std::unique_ptr<Backend> bytecode_ = make_bytecode_backend();
   std::vector<std::vector<double>> pair_results_;
 };
 
 bool is_native_candidate(const plan::Stage& stage) {
-  return stage.kind == plan::Stage::Kind::Pair;
+  return stage.kind == plan::Stage::Kind::Pair || stage.kind == plan::Stage::Kind::Pointwise;
+}
+
+/// The generated function of one stage, or nullopt (the stage stays on the bytecode).
+std::optional<std::string> stage_source(const plan::Stage& stage, int dimension,
+                                        const std::string& name, exec::NativeStage& native) {
+  if (stage.kind == plan::Stage::Kind::Pair)
+    return exec::native_pair_source(native.code, dimension, name, native.bindings);
+  return exec::native_pointwise_source(native.code, name, native.bindings);
 }
 
 }  // namespace
 
 std::unique_ptr<Backend> make_native_backend(const plan::Plan& plan, NativeBackendReport& report) {
   report = NativeBackendReport{};
-  std::unordered_map<const plan::Stage*, exec::NativePairStage> stages;
+  std::unordered_map<const plan::Stage*, exec::NativeStage> stages;
   std::unordered_map<const plan::Stage*, std::string> function_names;
   std::string source = exec::native_prelude();
   for (const plan::Program* program : plan::plan_programs(plan))
     for (const plan::Stage& stage : program->stages) {
       if (!is_native_candidate(stage)) continue;
-      exec::NativePairStage native;
+      exec::NativeStage native;
       native.code = exec::prepare_code(stage);
-      const std::string name = "seiche_pair_stage_" + std::to_string(stages.size());
-      const std::optional<std::string> text =
-          exec::native_pair_source(native.code, name, native.bindings);
+      const bool pair = stage.kind == plan::Stage::Kind::Pair;
+      const std::string name = "seiche_stage_" + std::to_string(stages.size());
+      const std::optional<std::string> text = stage_source(stage, plan.dimension, name, native);
       if (!text) {
-        ++report.bytecode_stages;
+        ++(pair ? report.bytecode_stages : report.bytecode_pointwise_stages);
         continue;
       }
+      ++(pair ? report.native_stages : report.native_pointwise_stages);
       source += "\n" + *text;
       native.kernels = exec::native_kernel_functions(native.bindings, plan.dimension);
       function_names.emplace(&stage, name);
       stages.emplace(&stage, std::move(native));
     }
-  if (stages.empty())  // nothing to compile: every stage runs on the bytecode
-    return std::make_unique<NativeBackend>(nullptr, std::move(stages));
+  if (report.native_stages == 0) {  // no pair stage: not worth a compile, all on the bytecode
+    report.bytecode_pointwise_stages += report.native_pointwise_stages;
+    report.native_pointwise_stages = 0;
+    return std::make_unique<NativeBackend>(nullptr, decltype(stages){});
+  }
   exec::NativeBuild build = exec::build_native_library(source);
   report.library = build.path;
   report.from_cache = build.from_cache;
@@ -91,14 +107,16 @@ std::unique_ptr<Backend> make_native_backend(const plan::Plan& plan, NativeBacke
     return nullptr;
   }
   for (auto& [stage, native] : stages) {
-    native.function = reinterpret_cast<exec::NativePairFunction>(
-        build.library->symbol(function_names.at(stage)));
-    if (native.function == nullptr) {
+    void* function = build.library->symbol(function_names.at(stage));
+    if (function == nullptr) {
       report.failure = "the library " + build.path + " lacks " + function_names.at(stage);
       return nullptr;
     }
+    if (stage->kind == plan::Stage::Kind::Pair)
+      native.pair = reinterpret_cast<exec::NativePairFunction>(function);
+    else
+      native.pointwise = reinterpret_cast<exec::NativePointwiseFunction>(function);
   }
-  report.native_stages = static_cast<int>(stages.size());
   return std::make_unique<NativeBackend>(std::move(build.library), std::move(stages));
 }
 

@@ -23,8 +23,8 @@ extern char** environ;
 namespace seiche::exec {
 namespace {
 
-const char* const kFlags[] = {"-std=c++17",      "-O3",          "-march=native",
-                              "-ffp-contract=off", "-fno-math-errno", "-fopenmp-simd",
+const char* const kFlags[] = {"-std=c++20",      "-O3",          "-march=native",
+                              "-ffp-contract=off", "-fno-math-errno", "-fno-trapping-math", "-fopenmp-simd",
                               "-fPIC",           "-shared",      "-w"};
 
 std::string compiler() {

@@ -6,7 +6,8 @@
 ///
 /// The compiler is the one Seiche was built with, or $SEICHE_NATIVE_CXX. Flags: -O3 -march=native
 /// (the library runs on the machine that compiled it), -ffp-contract=off (no fused multiply-add:
-/// every operation rounds as the bytecode's), -fno-math-errno, -fopenmp-simd, -fPIC -shared.
+/// every operation rounds as the bytecode's), -fno-math-errno and -fno-trapping-math (as the
+/// kernel files: they change no value), -fopenmp-simd, -fPIC -shared, -std=c++20.
 /// The cache is $SEICHE_NATIVE_CACHE, else $XDG_CACHE_HOME/seiche/native, else
 /// $HOME/.cache/seiche/native. A library is written under a temporary name and renamed into place,
 /// so runs that compile the same source at once never load a half-written file.

@@ -8,38 +8,15 @@
 /// written to an array of the chunk's lanes (A<k>), which the later code reads.
 #include "native_source.hpp"
 
+#include "native_operations.hpp"
+
 #include <map>
 #include <set>
 #include <sstream>
 
+#include "seiche/particles/kernel_definition.hpp"
+
 namespace seiche::exec {
-namespace {
-
-using plan::OpCode;
-
-/// Lanes of one inner loop: a particle's neighbours are taken this many at a time.
-constexpr int kChunkLanes = 64;
-
-/// A value of the generated code.
-struct Value {
-  std::string name;    ///< its C++ variable (or expression: a field at i, a uniform)
-  int segment = -1;    ///< the segment that computes it; -1: known before any (i or uniform)
-  bool array = false;  ///< also kept in the array A<name> over the chunk's lanes
-};
-
-/// One operand as the generated code reads it.
-struct Operand {
-  int value = -1;    ///< index into the values, or -1 for a field read at j
-  std::string text;  ///< the field read at j (f<slot>[j])
-};
-
-/// One emitted instruction of the prepared code.
-struct Step {
-  std::size_t code_index = 0;
-  int segment = 0;
-  std::vector<Operand> operands;
-  std::vector<int> outputs;  ///< values it writes (the pair distance writes its components too)
-};
 
 /// prefix followed by a number (v12, fi3, u7).
 std::string numbered(const char* prefix, std::size_t number) {
@@ -48,8 +25,8 @@ std::string numbered(const char* prefix, std::size_t number) {
   return name;
 }
 
-/// The C++ text of one opcode applied to operand texts (the meaning of arithmetic.cpp).
-std::optional<std::string> operation_text(OpCode op, const std::vector<std::string>& o) {
+std::optional<std::string> operation_text(plan::OpCode op, const std::vector<std::string>& o) {
+  using plan::OpCode;
   const auto call = [&](const char* function) {
     std::string text = std::string(function) + "(" + o[0];
     for (std::size_t k = 1; k < o.size(); ++k) text += ", " + o[k];
@@ -103,10 +80,38 @@ std::optional<std::string> operation_text(OpCode op, const std::vector<std::stri
   }
 }
 
+namespace {
+
+using plan::OpCode;
+
+/// Lanes of one inner loop: a particle's neighbours are taken this many at a time.
+constexpr int kChunkLanes = 64;
+
+/// A value of the generated code.
+struct Value {
+  std::string name;    ///< its C++ variable (or expression: a field at i, a uniform)
+  int segment = -1;    ///< the segment that computes it; -1: known before any (i or uniform)
+  bool array = false;  ///< also kept in the array A<name> over the chunk's lanes
+};
+
+/// One operand as the generated code reads it.
+struct Operand {
+  int value = -1;    ///< index into the values, or -1 for a field read at j
+  std::string text;  ///< the field read at j (f<slot>[j])
+};
+
+/// One emitted instruction of the prepared code.
+struct Step {
+  std::size_t code_index = 0;
+  int segment = 0;
+  std::vector<Operand> operands;
+  std::vector<int> outputs;  ///< values it writes (the pair distance writes its components too)
+};
+
 class PairSourceWriter {
  public:
-  PairSourceWriter(const PreparedCode& prepared, NativeBindings& bindings)
-      : prepared_(prepared), bindings_(bindings),
+  PairSourceWriter(const PreparedCode& prepared, int dimension, NativeBindings& bindings)
+      : prepared_(prepared), dimension_(dimension), bindings_(bindings),
         register_value_(static_cast<std::size_t>(prepared.register_count), -1) {}
 
   std::optional<std::string> write(const std::string& function_name) {
@@ -192,9 +197,11 @@ class PairSourceWriter {
       }
     }
     const bool kernel = in.op == OpCode::KernelValue || in.op == OpCode::KernelGradientFactor;
-    const int value = add_value(name, kernel ? segment_ + 1 : segment_);
+    const bool call = kernel && !inlined(in.kernel);
+    const int value = add_value(name, call ? segment_ + 1 : segment_);
     step.outputs.push_back(value);
-    if (kernel) {
+    if (kernel && !call) inlined_kernels_.insert(in.kernel);
+    if (call) {
       values_[value].array = true;  // the batch function writes the array
       if (!mark_kernel_inputs(step)) return false;
       ++segment_;
@@ -232,7 +239,9 @@ class PairSourceWriter {
   std::string function_text(const std::string& function_name) {
     for (const Step& step : steps_)
       if (is_kernel(step)) kernel_outputs_.insert(step.outputs[0]);
+    function_name_ = function_name;
     std::ostringstream out;
+    write_shapes(out);
     out << "extern \"C\" void " << function_name
         << "(const double* const* field, const double* uniform, const std::uint64_t* offsets,\n"
            "    const std::uint32_t* neighbours, const std::uint64_t* ids, double* const* sums,\n"
@@ -245,6 +254,7 @@ class PairSourceWriter {
     out << "  for (std::size_t i = begin; i < end; ++i) {\n";
     for (int slot : read_at_i_) out << "    const double fi" << slot << " = f" << slot << "[i];\n";
     if (uses_id_) out << "    const double id_i = static_cast<double>(ids[i]);\n";
+    write_kernel_prologues(out);
     for (std::size_t s = 0; s < stored_.size(); ++s) out << "    double s" << s << " = 0.0;\n";
     out << "    const std::uint64_t last = offsets[i + 1];\n"
            "    for (std::uint64_t first = offsets[i]; first < last; first += "
@@ -265,9 +275,75 @@ class PairSourceWriter {
     return out.str();
   }
 
-  bool is_kernel(const Step& step) const {
+  /// A kernel whose shape has its source text (SEICHE_KERNEL_SHAPE) is written into the code.
+  static bool inlined(KernelId kernel) {
+    return kernel_detail::kernel_entry(kernel).shape_source != nullptr;
+  }
+
+  bool is_kernel_op(const Step& step) const {
     const OpCode op = prepared_.block_code[step.code_index].op;
     return op == OpCode::KernelValue || op == OpCode::KernelGradientFactor;
+  }
+
+  /// A kernel called through its batch function: the end of a segment.
+  bool is_kernel(const Step& step) const {
+    return is_kernel_op(step) && !inlined(prepared_.block_code[step.code_index].kernel);
+  }
+
+  std::string shape_namespace(KernelId kernel) const {
+    return function_name_ + "_shape" + std::to_string(static_cast<int>(kernel));
+  }
+
+  /// The namespaces holding the inlined kernels' shapes, before the function.
+  void write_shapes(std::ostringstream& out) const {
+    for (KernelId kernel : inlined_kernels_)
+      out << "namespace " << shape_namespace(kernel)
+          << " {\nusing namespace seiche::kernel_detail;\n"
+          << kernel_detail::kernel_entry(kernel).shape_source << "\n}\n";
+  }
+
+  /// What an inlined kernel needs of a radius at i, once per particle: 1/R and the factor of R
+  /// alone, in the order of the batch loop over one radius (kernel_definition.hpp).
+  void write_kernel_prologues(std::ostringstream& out) const {
+    for (const Step& step : steps_) {
+      if (!is_kernel_op(step) || is_kernel(step) || step.operands[1].value < 0) continue;
+      const Value& radius = values_[step.operands[1].value];
+      if (radius.segment >= 0) continue;
+      const plan::Instruction& in = prepared_.block_code[step.code_index];
+      const std::string k = std::to_string(step.code_index);
+      out << "    const double kinv" << k << " = 1.0 / " << radius.name << ";\n"
+          << "    const double kscale" << k << " = " << kernel_factor(in, "kinv" + k) << ";\n";
+    }
+  }
+
+  /// C_D R^-D (value) or 4 C_D R^-(D+2) (gradient factor), from 1/R.
+  std::string kernel_factor(const plan::Instruction& in, const std::string& inverse) const {
+    const std::string shape = shape_namespace(in.kernel) + "::Shape::";
+    const std::string d = std::to_string(dimension_);
+    if (in.op == OpCode::KernelValue)
+      return shape + "normalisation<" + d + ">() * seiche::kernel_detail::power<" + d + ">(" + inverse + ")";
+    return "4.0 * " + shape + "normalisation<" + d + ">() * seiche::kernel_detail::power<" + d + " + 2>(" + inverse + ")";
+  }
+
+  /// An inlined kernel op in its segment's loop: f(q) at q = 2 r / R, times the factor of R.
+  void write_inlined_kernel(const Step& step, std::ostringstream& body) const {
+    const plan::Instruction& in = prepared_.block_code[step.code_index];
+    const std::string shape = shape_namespace(in.kernel) + "::Shape::";
+    const std::string d = std::to_string(dimension_);
+    const std::string function =
+        in.op == OpCode::KernelValue ? "value<" + d + ">" : "gradient_over_q<" + d + ">";
+    const std::string k = std::to_string(step.code_index);
+    const std::string r = read(step.operands[0], step.segment);
+    const Operand& radius = step.operands[1];
+    const std::string& name = values_[step.outputs[0]].name;
+    if (values_[radius.value].segment < 0) {
+      body << "        const double " << name << " = kscale" << k << " * " << shape << function
+           << "(2.0 * " << r << " * kinv" << k << ");\n";
+      return;
+    }
+    body << "        const double kinv" << k << " = 1.0 / " << read(radius, step.segment) << ";\n"
+         << "        const double " << name << " = " << kernel_factor(in, "kinv" + k) << " * "
+         << shape << function << "(2.0 * " << r << " * kinv" << k << ");\n";
   }
 
   void write_kernel_pointers(std::ostringstream& out) {
@@ -293,7 +369,7 @@ class PairSourceWriter {
         reads_j = write_step(steps_[next], body) || reads_j;
       if (!body.str().empty()) {
         out << "#pragma omp simd\n      for (int l = 0; l < n; ++l) {\n";
-        if (reads_j) out << "        const std::uint32_t j = nb[l];\n";
+        if (reads_j) out << "        const int j = static_cast<int>(nb[l]);\n";
         out << body.str() << "      }\n";
       }
       if (next < steps_.size() && is_kernel(steps_[next])) write_kernel_call(steps_[next++], out);
@@ -321,6 +397,9 @@ class PairSourceWriter {
       }
       body << "        const double " << root.name << " = std::sqrt(" << root.name << "_s);\n";
       reads_j = true;
+    } else if (is_kernel_op(step)) {
+      write_inlined_kernel(step, body);
+      reads_j = reads_j || step.operands[0].value < 0 || step.operands[1].value < 0;
     } else if (in.op == OpCode::LoadFieldJ) {
       body << "        const double " << values_[step.outputs[0]].name << " = f"
            << field_slot(in.field, in.component) << "[j];\n";
@@ -350,6 +429,7 @@ class PairSourceWriter {
   }
 
   const PreparedCode& prepared_;
+  int dimension_;
   NativeBindings& bindings_;
   std::vector<int> register_value_;  ///< per prepared register: the value it holds now
   std::vector<Value> values_;
@@ -360,17 +440,19 @@ class PairSourceWriter {
   std::set<int> read_at_i_;
   std::set<int> kernel_outputs_;
   std::map<std::size_t, std::size_t> kernel_slot_;
+  std::set<KernelId> inlined_kernels_;
+  std::string function_name_;
   bool uses_id_ = false;
   int segment_ = 0;
 };
 
 }  // namespace
 
-std::optional<std::string> native_pair_source(const PreparedCode& prepared,
+std::optional<std::string> native_pair_source(const PreparedCode& prepared, int dimension,
                                               const std::string& function_name,
                                               NativeBindings& bindings) {
   bindings = NativeBindings{};
-  return PairSourceWriter(prepared, bindings).write(function_name);
+  return PairSourceWriter(prepared, dimension, bindings).write(function_name);
 }
 
 }  // namespace seiche::exec

@@ -52,9 +52,20 @@ struct NativeBindings {
 /// The C++ source of `function_name` for a pair stage and its prepared code, or nullopt when the
 /// stage uses what the generator does not write (a data function call); the bytecode runs it
 /// then. Fills `bindings`.
-std::optional<std::string> native_pair_source(const PreparedCode& prepared,
+std::optional<std::string> native_pair_source(const PreparedCode& prepared, int dimension,
                                               const std::string& function_name,
                                               NativeBindings& bindings);
+
+using NativePointwiseFunction = void (*)(const double* const* field, const double* uniform,
+                                         const std::uint64_t* ids, double* const* stores,
+                                         std::size_t begin, std::size_t end);
+
+/// The C++ source of `function_name` for a pointwise stage (a loop over the particles
+/// [begin, end), each store s written to stores[s][i]), or nullopt when it calls a data
+/// function. Fills `bindings.fields`.
+std::optional<std::string> native_pointwise_source(const PreparedCode& prepared,
+                                                   const std::string& function_name,
+                                                   NativeBindings& bindings);
 
 /// The text every generated translation unit starts with: includes and Seiche's scalar functions
 /// (seiche/expr/scalar_functions.hpp, the same definitions the bytecode calls).

@@ -12,7 +12,7 @@
 namespace seiche::kernel_detail {
 namespace {
 
-struct CubicSpline {
+SEICHE_KERNEL_SHAPE(CubicSpline, {
   template <int D>
   static constexpr double normalisation() {
     if constexpr (D == 1) return 4.0 / 3.0;
@@ -32,13 +32,14 @@ struct CubicSpline {
     const double far = -0.75 * outer * outer / std::max(q, 1.0);  // max(q, 1) = q where used
     return q < 1.0 ? near : far;
   }
-};
+});
 
 }  // namespace
 
 KernelEntry cubic_spline_entry() {
   return make_entry<CubicSpline>(KernelId::CubicSpline, "cubic_spline",
-                                 "cubic B-spline M4 (classic SPH; has the pairing instability)");
+                                 "cubic B-spline M4 (classic SPH; has the pairing instability)",
+                                CubicSpline_source);
 }
 
 }  // namespace seiche::kernel_detail

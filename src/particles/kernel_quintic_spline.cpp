@@ -15,7 +15,7 @@
 namespace seiche::kernel_detail {
 namespace {
 
-struct QuinticSpline {
+SEICHE_KERNEL_SHAPE(QuinticSpline, {
   template <int D>
   static constexpr double normalisation() {
     if constexpr (D == 1) return 3.0 / 120.0;
@@ -38,13 +38,14 @@ struct QuinticSpline {
     const double far = -5.0 * (a2 * a2 - 6.0 * b2 * b2) / std::max(s, 1.0);  // = s where used
     return 2.25 * (s < 1.0 ? near : far);
   }
-};
+});
 
 }  // namespace
 
 KernelEntry quintic_spline_entry() {
   return make_entry<QuinticSpline>(KernelId::QuinticSpline, "quintic_spline",
-                                   "quintic B-spline M6 (support 3h' = R; close to a Gaussian)");
+                                   "quintic B-spline M6 (support 3h' = R; close to a Gaussian)",
+                                QuinticSpline_source);
 }
 
 }  // namespace seiche::kernel_detail

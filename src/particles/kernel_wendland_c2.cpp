@@ -10,7 +10,7 @@
 namespace seiche::kernel_detail {
 namespace {
 
-struct WendlandC2 {
+SEICHE_KERNEL_SHAPE(WendlandC2, {
   template <int D>
   static constexpr double normalisation() {
     if constexpr (D == 1) return 5.0 / 4.0;
@@ -29,13 +29,14 @@ struct WendlandC2 {
     if constexpr (D == 1) return -3.0 * t * t;
     return -5.0 * t * t * t;
   }
-};
+});
 
 }  // namespace
 
 KernelEntry wendland_c2_entry() {
   return make_entry<WendlandC2>(KernelId::WendlandC2, "wendland_c2",
-                                "Wendland C2 (the seed paper's kernel; no pairing instability)");
+                                "Wendland C2 (the seed paper's kernel; no pairing instability)",
+                                WendlandC2_source);
 }
 
 }  // namespace seiche::kernel_detail

@@ -12,7 +12,7 @@
 namespace seiche::kernel_detail {
 namespace {
 
-struct WendlandC4 {
+SEICHE_KERNEL_SHAPE(WendlandC4, {
   template <int D>
   static constexpr double normalisation() {
     if constexpr (D == 1) return 3.0 / 2.0;
@@ -33,13 +33,14 @@ struct WendlandC4 {
     if constexpr (D == 1) return -3.5 * t2 * t2 * (1.0 + 2.0 * q);
     return -(14.0 / 3.0) * t2 * t2 * t * (1.0 + 2.5 * q);
   }
-};
+});
 
 }  // namespace
 
 KernelEntry wendland_c4_entry() {
   return make_entry<WendlandC4>(KernelId::WendlandC4, "wendland_c4",
-                                "Wendland C4 (smoother than C2, wider effective support)");
+                                "Wendland C4 (smoother than C2, wider effective support)",
+                                WendlandC4_source);
 }
 
 }  // namespace seiche::kernel_detail

@@ -91,6 +91,12 @@ void ParticleStore::resize_ghosts(std::size_t count) {
   resize_all(real_count_ + count);
 }
 
+namespace {
+/// Particles from which permute copies each component with every thread (the flagship's 4408
+/// particles and 50 components: 0.26 ms a sort on one thread, 1.2 ms on two).
+constexpr std::ptrdiff_t kParallelPermute = 65536;
+}  // namespace
+
 bool ParticleStore::permute(const std::vector<std::uint32_t>& order) {
   if (order.size() != real_count_) return false;
   // Valid when every entry is distinct and stays within its own set's range. The scratch arrays
@@ -111,7 +117,8 @@ bool ParticleStore::permute(const std::vector<std::uint32_t>& order) {
     for (std::vector<double>& array : field.components) {
       const double* source = array.data();
       double* target = scratch_.data();
-#pragma omp parallel for schedule(static)
+      // One parallel loop per component: worth waking the other threads for large stores only.
+#pragma omp parallel for schedule(static) if (count >= kParallelPermute)
       for (std::ptrdiff_t k = 0; k < count; ++k) target[k] = source[order[k]];
       array.swap(scratch_);  // the old array becomes the scratch of the next one
     }

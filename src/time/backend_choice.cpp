@@ -14,14 +14,18 @@ std::string seconds_text(double seconds) {
 }
 
 std::string native_line(const NativeBackendReport& report) {
+  const std::string on_bytecode =
+      std::to_string(report.bytecode_stages) + " pair and " +
+      std::to_string(report.bytecode_pointwise_stages) + " pointwise stages on the bytecode";
   if (report.native_stages == 0)
-    return "backend: native, no pair stage to compile (" +
-           std::to_string(report.bytecode_stages) + " on the bytecode)";
-  std::string line = "backend: native, " + std::to_string(report.native_stages) +
-                     " pair stages in " + report.library;
-  line += report.from_cache ? " (from the cache)" : " (compiled in " + seconds_text(report.compile_seconds) + ")";
-  if (report.bytecode_stages > 0)
-    line += "; " + std::to_string(report.bytecode_stages) + " pair stages on the bytecode";
+    return "backend: native, no pair stage to compile (" + on_bytecode + ")";
+  std::string line = "backend: native, " + std::to_string(report.native_stages) + " pair and " +
+                     std::to_string(report.native_pointwise_stages) + " pointwise stages in " +
+                     report.library;
+  line += report.from_cache ? " (from the cache)"
+                            : " (compiled in " + seconds_text(report.compile_seconds) + ")";
+  if (report.bytecode_stages + report.bytecode_pointwise_stages > 0)
+    line += "; " + on_bytecode + " (they call a data function)";
   return line;
 }
 

@@ -98,15 +98,15 @@ TEST(NativeBackendBitwise, Heat2d) {
 namespace seiche::test {
 namespace {
 
-/// A 3D block whose pair sums call every function of the language, a radius per pair and the
-/// cubic spline: what the shipped cases do not exercise.
+/// A 3D block whose pair sums and pointwise equations call every function of the language, with a
+/// radius per pair and the cubic spline: what the shipped cases do not exercise.
 const char* const kEveryOpcodeCase = R"(<?xml version="1.0"?>
 <case dimension="3">
   <parameters> <parameter name="dx">0.1</parameter> </parameters>
   <domain lower="-0.3, -0.3, -0.3" upper="1.3, 1.3, 1.3"/>
   <sph kernel="cubic_spline" radius="R" volume="V"/>
   <fields>
-    <field name="f"/> <field name="g"/> <field name="V"/> <field name="R"/>
+    <field name="f"/> <field name="g"/> <field name="h"/> <field name="V"/> <field name="R"/>
     <field name="q" type="vector"/>
   </fields>
   <particles name="block" spacing="dx">
@@ -115,6 +115,7 @@ const char* const kEveryOpcodeCase = R"(<?xml version="1.0"?>
     <initial field="R">(2.4 + 0.3*sin(7*x.x))*dx</initial>
     <initial field="f">sin(3*x.x) + x.y^2 - 0.5*x.z</initial>
     <initial field="g">0</initial>
+    <initial field="h">0</initial>
     <initial field="q">vec(0, 0, 0)</initial>
   </particles>
   <equations>
@@ -127,13 +128,19 @@ const char* const kEveryOpcodeCase = R"(<?xml version="1.0"?>
         + sinh(0.1*f_j) + cosh(0.1*f_j) + tan(0.1*f_j) + min(f_j, f_i) + max(f_j, f_i)
         + (f_j == f_i) + (f_j != f_i) + abs(f_j - f_i)^1.5 + (f_j &lt;= f_i)))</equation>
       <equation field="q">grad(f) + sum(V_j*(f_j + g_j)*gradW(0.5*(R_i + R_j)))</equation>
-      <rate field="f">0.01*(g - f) + 0.001*norm(q)</rate>
+      <equation field="h">sin(f) + cos(g)*tanh(f) + exp(-abs(f)) + log(1 + abs(g))
+        + atan2(f, g + 2) + minmod(f, g) + sign(f - g) + rint(3*f) + (f > g ? 1 : -1)
+        + (f &lt; 0 &amp;&amp; g > 0) + (f >= 0 || g &lt;= 0) + sqrt(abs(f)) + log10(2 + f^2)
+        + log2(3 + f) + asinh(f) + acosh(2 + f^2) + atanh(0.5*tanh(f)) + asin(0.5*sin(f))
+        + acos(0.5*cos(f)) + atan(f) + sinh(0.1*f) + cosh(0.1*f) + tan(0.1*f) + min(f, g)
+        + max(f, g) + (f == g) + (f != g) + abs(f - g)^1.5 + (f &lt;= g) + 1e-3*t</equation>
+      <rate field="f">0.01*(g - f) + 0.001*norm(q) + 0.001*h</rate>
     </group>
   </equations>
   <integrator scheme="symplectic_euler" end_time="0.05">
     <time_step>1e-3</time_step>
   </integrator>
-  <output frames="1" fields="f, g, q"/>
+  <output frames="1" fields="f, g, h, q"/>
 </case>
 )";
 
@@ -159,7 +166,7 @@ FinishedRun run_every_opcode_case(time::BackendRequest backend) {
 TEST(NativeBackendBitwise, EveryFunctionOfTheLanguageIn3dWithARadiusPerPair) {
   const FinishedRun bytecode = run_every_opcode_case(time::BackendRequest::Bytecode);
   const FinishedRun native = run_every_opcode_case(time::BackendRequest::Native);
-  expect_same_run(bytecode, native, 40, 6);
+  expect_same_run(bytecode, native, 40, 7);
   // The fields moved: the comparison is not of two untouched starts.
   ASSERT_TRUE(native.simulation);
   const FieldId g = native.simulation->field("g");

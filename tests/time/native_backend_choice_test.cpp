@@ -53,7 +53,8 @@ TEST(NativeBackendChoice, AutoCompilesALongRunThenLoadsItFromTheCache) {
   const ScopedEnvironment cache("SEICHE_NATIVE_CACHE", folder);
   const std::string first =
       backend_line_of("backend_auto_long", kFlagship, time::BackendRequest::Auto);
-  EXPECT_EQ(first.rfind("backend: native, 5 pair stages in " + folder + "/", 0), 0u) << first;
+  EXPECT_EQ(first.rfind("backend: native, 5 pair and 10 pointwise stages in " + folder + "/", 0), 0u)
+      << first;
   EXPECT_NE(first.find("(compiled in "), std::string::npos) << first;
   const std::string second =
       backend_line_of("backend_auto_long", kFlagship, time::BackendRequest::Auto);
@@ -125,7 +126,8 @@ TEST(NativeBackendChoice, APairSumThatSamplesARasterStaysOnTheBytecode) {
   const std::string line =
       backend_line_of("backend_raster_in_a_sum", path, time::BackendRequest::Native);
   // Both sums are one pass (output-only fields), which the raster keeps on the bytecode.
-  EXPECT_EQ(line, "backend: native, no pair stage to compile (1 on the bytecode)");
+  EXPECT_EQ(line, "backend: native, no pair stage to compile (1 pair and 1 pointwise stages on "
+                  "the bytecode)");
 }
 
 }  // namespace

@@ -38,9 +38,12 @@ struct WendlandC2Copy {
 const KernelId copy_id = register_kernel(kernel_detail::make_entry<WendlandC2Copy>(
     {}, "test_wendland_c2_copy", "Wendland C2, registered by a test"));
 
-std::vector<double> final_temperature(const std::string& kernel, const std::string& folder) {
+std::vector<double> final_temperature(
+    const std::string& kernel, const std::string& folder,
+    time::BackendRequest backend = time::BackendRequest::Bytecode) {
   time::RunOptions options;
   options.output_directory = scratch_folder(folder);
+  options.backend = backend;
   auto simulation = make_simulation({source_path("xml_cases/heat_2d.xml"),
                                      {{"kernel=\"wendland_c2\"", "kernel=\"" + kernel + "\""}},
                                      {{"dx", "0.04"}, {"frames", "1"}}},
@@ -70,6 +73,22 @@ TEST(RegisteredKernel, RunsACaseBitwiseLikeTheKernelItCopies) {
   ASSERT_FALSE(built_in.empty());
   ASSERT_EQ(copy.size(), built_in.size());
   for (std::size_t i = 0; i < copy.size(); ++i) ASSERT_EQ(copy[i], built_in[i]) << "particle " << i;
+}
+
+// A kernel registered without its shape's text (SEICHE_KERNEL_SHAPE): the native backend calls
+// its batch functions instead of inlining it, with the same values.
+TEST(RegisteredKernel, TheNativeBackendCallsItsBatchFunctionsBitwiseLikeTheBytecode) {
+  const std::vector<double> bytecode = final_temperature("test_wendland_c2_copy", "kernel_copy");
+  const std::vector<double> native = final_temperature(
+      "test_wendland_c2_copy", "kernel_copy_native", time::BackendRequest::Native);
+  ASSERT_FALSE(bytecode.empty());
+  ASSERT_EQ(native.size(), bytecode.size());
+  for (std::size_t i = 0; i < native.size(); ++i)
+    ASSERT_EQ(native[i], bytecode[i]) << "particle " << i;
+  const std::string log = read_text_file(
+      (std::filesystem::path(SEICHE_BINARY_DIR) / "test_scratch" / "kernel_copy_native" / "run.log")
+          .string());
+  EXPECT_NE(log.find("backend: native, "), std::string::npos);
 }
 
 TEST(RegisteredKernel, ANameRegisteredTwiceIsRefused) {

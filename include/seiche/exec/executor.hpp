@@ -84,17 +84,20 @@ std::unique_ptr<Backend> make_bytecode_backend();
 struct NativeBackendReport {
   int native_stages = 0;    ///< pair stages that run generated code
   int bytecode_stages = 0;  ///< pair stages left to the bytecode (a data function call)
+  int native_pointwise_stages = 0;    ///< pointwise stages that run generated code
+  int bytecode_pointwise_stages = 0;  ///< pointwise stages left to the bytecode (data calls)
   bool from_cache = false;  ///< the library was compiled by an earlier run
   double compile_seconds = 0.0;
   std::string library;  ///< the shared library's path
   std::string failure;  ///< why there is no native backend (empty when there is one)
 };
 
-/// The native backend: every pair stage of `plan` written out as C++ (src/exec/native_source.hpp),
-/// compiled once with the system compiler into a cached shared library and loaded; pointwise,
-/// reduction and scalar stages, and pair stages it cannot write, run on the bytecode. Its values
-/// are bitwise those of the bytecode backend. Null, with report.failure saying why, when the
-/// library cannot be built or loaded.
+/// The native backend: every pair and pointwise stage of `plan` written out as C++
+/// (src/exec/native_source.hpp), compiled once with the system compiler into a cached shared
+/// library and loaded; reduction and scalar stages, and stages that call a data function, run on
+/// the bytecode. Its values are bitwise those of the bytecode backend. With no pair stage to
+/// write, nothing is compiled and every stage runs on the bytecode. Null, with report.failure
+/// saying why, when the library cannot be built or loaded.
 std::unique_ptr<Backend> make_native_backend(const plan::Plan& plan, NativeBackendReport& report);
 
 class Executor {

@@ -11,6 +11,7 @@
 
 #include "seiche/core/simd_clones.hpp"
 #include "seiche/particles/kernel.hpp"
+#include "seiche/particles/kernel_math.hpp"
 
 namespace seiche::kernel_detail {
 
@@ -29,22 +30,22 @@ struct KernelEntry {
   BatchFunction gradient_factors[3];  ///< by dimension - 1
   UniformRadiusBatchFunction values_at_radius[3];
   UniformRadiusBatchFunction gradient_factors_at_radius[3];
+  /// The shape's C++ text (SEICHE_KERNEL_SHAPE), for generated code to inline; null for a kernel
+  /// defined without it (generated code then calls the batch functions).
+  const char* shape_source = nullptr;
 };
+
+/// Defines the shape struct `Name` of a kernel file and `Name##_source`, its text as the struct
+/// `Shape`: the native backend pastes it into its generated code, so the kernel is inlined there
+/// with bitwise the batch loops' values (the same operations on kernel_math.hpp's helpers).
+#define SEICHE_KERNEL_SHAPE(Name, ...) \
+  struct Name __VA_ARGS__;            \
+  constexpr const char* Name##_source = "struct Shape " #__VA_ARGS__ ";"
 
 /// The batch loops are cloned for AVX-512F, AVX2 and the baseline (SEICHE_SIMD_CLONES,
 /// seiche/core/simd_clones.hpp): 8 or 4 pairs per instruction instead of 2. The kernel files are
 /// compiled with -ffp-contract=off (src/particles/CMakeLists.txt), so the AVX-512F clone fuses no
 /// multiply-add and every clone gives bitwise the same values.
-
-/// x^P by repeated multiplication, unrolled at compile time (a loop here would stop the batch
-/// loops from vectorising).
-template <int P>
-inline double power(double x) {
-  if constexpr (P == 0)
-    return 1.0;
-  else
-    return x * power<P - 1>(x);
-}
 
 template <class Shape, int D>
 SEICHE_SIMD_CLONES void batch_values(const double* __restrict r,
@@ -97,7 +98,8 @@ SEICHE_SIMD_CLONES void batch_gradient_factors_at_radius(const double* __restric
 }
 
 template <class Shape>
-constexpr KernelEntry make_entry(KernelId id, const char* name, const char* description) {
+constexpr KernelEntry make_entry(KernelId id, const char* name, const char* description,
+                                 const char* shape_source = nullptr) {
   return KernelEntry{
       id,
       name,
@@ -108,14 +110,8 @@ constexpr KernelEntry make_entry(KernelId id, const char* name, const char* desc
       {&batch_values_at_radius<Shape, 1>, &batch_values_at_radius<Shape, 2>,
        &batch_values_at_radius<Shape, 3>},
       {&batch_gradient_factors_at_radius<Shape, 1>, &batch_gradient_factors_at_radius<Shape, 2>,
-       &batch_gradient_factors_at_radius<Shape, 3>}};
-}
-
-/// x if x > 0, else 0 (the "+" in (1 - q/2)_+), written as (x + |x|) / 2, which is exact in
-/// floating point and keeps the loops branch-free: with max(x, 0) GCC 12 turns max(x, 0)^3 into a
-/// branch and then does not vectorise the loop.
-inline double positive_part(double x) {
-  return 0.5 * (x + std::abs(x));
+       &batch_gradient_factors_at_radius<Shape, 3>},
+      shape_source};
 }
 
 // One line per built-in kernel file (kernel_<name>.cpp); kernel_registry.cpp lists them.

@@ -108,7 +108,7 @@ class NeighbourSearch {
   /// >= 0. With 0 `refine` always fails (every change rebuilds).
   void set_skin_fraction(double fraction) { skin_fraction_ = fraction; }
   double skin_fraction() const { return skin_fraction_; }
-  static constexpr double default_skin_fraction = 0.1;
+  static constexpr double default_skin_fraction = 0.2;
   /// skin_fraction() times the largest radius of the real particles: the skin to pass to
   /// GhostBoundary::rebuild and build_candidates.
   double skin_width(const ParticleStore& store, FieldId radius_field,

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// \brief A pair stage of the native backend: its prepared code, generated function and bindings.
+/// \brief The stages of the native backend: each one's prepared code, generated function and
+/// bindings, and how it runs.
 #include <vector>
 
 #include "native_source.hpp"
@@ -9,10 +10,11 @@
 
 namespace seiche::exec {
 
-struct NativePairStage {
+struct NativeStage {
   PreparedCode code;  ///< what the function was generated from (stores, uniforms)
   NativeBindings bindings;
-  NativePairFunction function = nullptr;
+  NativePairFunction pair = nullptr;            ///< a pair stage's function
+  NativePointwiseFunction pointwise = nullptr;  ///< a pointwise stage's function
   std::vector<const void*> kernels;  ///< the batch functions bindings.kernels names
 };
 
@@ -20,7 +22,12 @@ struct NativePairStage {
 std::vector<const void*> native_kernel_functions(const NativeBindings& bindings, int dimension);
 
 /// Runs `stage` with its generated function into its fields (gather form, as run_pair_stage).
-void run_native_pair_stage(const plan::Stage& stage, const NativePairStage& native,
+void run_native_pair_stage(const plan::Stage& stage, const NativeStage& native,
                            StageContext& context, std::vector<std::vector<double>>& results);
+
+/// Runs a pointwise stage with its generated function, over slices of the set (as
+/// run_pointwise_stage, with its thread rule).
+void run_native_pointwise_stage(const plan::Stage& stage, const NativeStage& native,
+                                StageContext& context);
 
 }  // namespace seiche::exec

@@ -1,0 +1,21 @@
+#pragma once
+/// \file
+/// \brief What the native backend's code writers share (native_source.cpp for pair stages,
+/// native_pointwise_source.cpp for pointwise ones): the C++ text of an opcode.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "seiche/expr/plan.hpp"
+
+namespace seiche::exec {
+
+/// `prefix` followed by a number (v12, fi3, u7).
+std::string numbered(const char* prefix, std::size_t number);
+
+/// The C++ text of an arithmetic or function opcode applied to operand texts, with the meaning
+/// of arithmetic.cpp (S:: names seiche::plan::scalar); nullopt for loads, kernel ops and data
+/// calls.
+std::optional<std::string> operation_text(plan::OpCode op, const std::vector<std::string>& operands);
+
+}  // namespace seiche::exec
