@@ -96,7 +96,8 @@ def timed(options, spacing, threads, steps, folder):
     settings = {"dx": "%.10g" % spacing, "frames": 1}
     settings.update(options.settings)
     return sr.repeated_runs(options.seiche, options.case_dir / "lake_ellipse.xml", folder, settings,
-                            options.repeat, threads, ["--max-steps", str(steps)],
+                            options.repeat, threads,
+                            ["--max-steps", str(steps)] + getattr(options, "extra_arguments", []),
                             single_run_above_s=options.single_run_above)
 
 

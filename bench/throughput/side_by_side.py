@@ -18,7 +18,8 @@ alternates the contenders (A, B, A, B, ...), so a change in the machine's load t
 
 Writes OUT/side_by_side.md and OUT/side_by_side.csv (default out/bench/side_by_side).
 
-Usage: side_by_side.py --a NAME=SEICHE:CASE_DIR --b NAME=SEICHE:CASE_DIR [--flagship-rounds 3]
+Usage: side_by_side.py --a NAME=SEICHE:CASE_DIR[:ARGUMENTS] --b NAME=SEICHE:CASE_DIR[:ARGUMENTS]
+                       [--flagship-rounds 3]
                        [--particles 4400,1e5,1e6] [--threads 1,2] [--repeat 1] [--work 8e6]
                        [--skip flagship,together,throughput] [--flagship-max-steps N]
 """
@@ -39,15 +40,20 @@ import seiche_run as sr  # noqa: E402
 
 
 class Contender:
+    """NAME=SEICHE:CASE_DIR[:ARGUMENTS]: ARGUMENTS (space-separated) go to every run of it,
+    e.g. `--backend native` (a build without the option is given none)."""
+
     def __init__(self, text):
         name, rest = text.split("=", 1)
-        seiche, case_dir = rest.split(":", 1)
+        parts = rest.split(":", 2)
+        seiche, case_dir = parts[0], parts[1]
+        self.arguments = parts[2].split() if len(parts) > 2 else []
         self.name, self.seiche, self.case_dir = name, Path(seiche).resolve(), Path(case_dir).resolve()
 
 
 def flagship_command(contender, folder, max_steps):
     command = [str(contender.seiche), "run", str(contender.case_dir / "lake_ellipse.xml"),
-               "-o", str(folder), "--quiet"]
+               "-o", str(folder), "--quiet"] + contender.arguments
     if max_steps:
         command += ["--max-steps", str(max_steps)]
     return command
@@ -122,6 +128,7 @@ def measure_throughput(options, contenders):
         for target in options.particles:
             for c in contenders:
                 options.seiche, options.case_dir = c.seiche, c.case_dir
+                options.extra_arguments = c.arguments
                 saved = options.out
                 options.out = saved / c.name / "throughput"
                 row = rt.measure(options, target, threads)
