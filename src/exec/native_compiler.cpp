@@ -153,12 +153,12 @@ NativeBuild build_native_library(const std::string& source) {
     build = error ? NativeBuild{nullptr, {}, false, 0.0, "cannot write " + stem + ".so"}
                   : load(stem + ".so", false);
   } else {
-    build.failure = "the compiler failed on " + unique + ".cpp:\n" + log_head(unique + ".log");
+    // The refused source stays (one per source text), for a bug report.
+    std::filesystem::rename(unique + ".cpp", stem + ".failed.cpp", error);
+    build.failure = "the compiler failed on " + stem + ".failed.cpp:\n" + log_head(unique + ".log");
   }
   build.compile_seconds = seconds;
-  // A source the compiler refused stays, for a bug report.
-  for (const char* suffix : {".cpp", ".so", ".log"})
-    if (compiled || std::string(suffix) != ".cpp") std::filesystem::remove(unique + suffix, error);
+  for (const char* suffix : {".cpp", ".so", ".log"}) std::filesystem::remove(unique + suffix, error);
   return build;
 }
 

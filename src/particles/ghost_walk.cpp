@@ -10,6 +10,10 @@
 #include "wall_shape.hpp"
 
 namespace seiche {
+namespace {
+/// Real particles from which a ring's closest points are found with every thread.
+constexpr std::ptrdiff_t kParallelWalk = 8192;
+}  // namespace
 
 /// The state of one walk: the points it acts on and the cursor over the candidates. The points
 /// are the real particles (p < real, identity map) and the candidates made so far
@@ -83,14 +87,15 @@ class GhostBoundary::Walk {
   bool ring(std::size_t r, int operation) {
     const walls::ClosestPointWall& wall = *boundary_.walls_[boundary_.rings_[r].wall];
     const int ring = boundary_.rings_[r].ring;
+    find_closest_points(wall, ring);
     for (std::size_t k = 0; k < real_; ++k) {
       const double point[2] = {x_[0][k], x_[1][k]};
       const bool is_listed = listed(k, operation);
       // Nothing to decide far from the ring (for a new candidate, or a ghost), unless a
       // candidate of this point must be moved.
-      if (wall.surely_beyond(ring, point, create_ ? reach_ : largest_radius_) && !is_listed)
-        continue;
-      const walls::WallPoint closest = wall.closest(ring, point, reach_);
+      const bool near = boundary_.walk_near_[k] != 0;
+      if (!near && !is_listed) continue;
+      const walls::WallPoint closest = near ? closest_point(k) : wall.closest(ring, point, reach_);
       const bool on_inner_side = closest.signed_distance <= 0.0;
       const bool ghost = !wall.surely_beyond(ring, point, largest_radius_) && on_inner_side &&
                          -closest.signed_distance < largest_radius_;
@@ -100,6 +105,32 @@ class GhostBoundary::Walk {
       if (!decide(k, operation, ghost, candidate, reflection)) return false;
     }
     return true;
+  }
+
+  /// The closest points of ring `ring` to the real particles not surely beyond it, into the
+  /// boundary's scratch: independent read-only queries (a polygon's nearest edge is most of a
+  /// walk's time), so they run in parallel; the decisions stay in particle order in ring().
+  void find_closest_points(const walls::ClosestPointWall& wall, int ring) {
+    boundary_.walk_near_.assign(real_, 0);
+    boundary_.walk_closest_.resize(5 * real_);
+    const double near_reach = create_ ? reach_ : largest_radius_;
+    const auto count = static_cast<std::ptrdiff_t>(real_);
+#pragma omp parallel for schedule(dynamic, 512) if (count >= kParallelWalk)
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+      const double point[2] = {x_[0][k], x_[1][k]};
+      if (wall.surely_beyond(ring, point, near_reach)) continue;
+      const walls::WallPoint closest = wall.closest(ring, point, reach_);
+      double* stored = &boundary_.walk_closest_[5 * static_cast<std::size_t>(k)];
+      stored[0] = closest.point[0], stored[1] = closest.point[1];
+      stored[2] = closest.normal[0], stored[3] = closest.normal[1];
+      stored[4] = closest.signed_distance;
+      boundary_.walk_near_[k] = 1;
+    }
+  }
+
+  walls::WallPoint closest_point(std::size_t k) const {
+    const double* stored = &boundary_.walk_closest_[5 * k];
+    return walls::WallPoint{{stored[0], stored[1]}, {stored[2], stored[3]}, stored[4]};
   }
 
   /// Every listed candidate was met (following), or trivially (creating).

@@ -28,8 +28,15 @@ class PolygonWall final : public ClosestPointWall {
     return !index_.any_within(ring, point, reach);
   }
 
+  /// The indexed search within `reach`, then within boxes twice, four, ... 32 times as wide,
+  /// then every edge. A wider box holds every edge nearer than its half-width, and each search
+  /// keeps the nearest edge (the lowest index on a tie), so the answer is the one of the search
+  /// over every edge. A candidate image's source in the skin band beyond `reach` (about one in
+  /// ten of the particles near a long shore, every step) needs the second box only.
   WallPoint closest(int ring, const double* point, double reach) const override {
     RingPoint found = index_.nearest(ring, point, reach);
+    for (double wider = 2.0 * reach; !found.found && wider <= 32.0 * reach; wider *= 2.0)
+      found = index_.nearest(ring, point, wider);
     if (!found.found) found = index_.nearest_anywhere(ring, point);
     return signed_point(found, point);
   }

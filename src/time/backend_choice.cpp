@@ -43,7 +43,7 @@ std::string choose_backend(BackendRequest request, double expected_particle_step
   std::unique_ptr<Backend> native = make_native_backend(plan, report);
   if (!native) {
     if (request == BackendRequest::Native) {
-      diagnostics.error({}, "--backend native: " + report.failure);
+      diagnostics.error({"command line", 0, 0}, "--backend native: " + report.failure);
       return {};
     }
     return "backend: bytecode (auto: no native backend: " + report.failure + ")";
