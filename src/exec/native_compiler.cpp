@@ -118,18 +118,32 @@ void* NativeLibrary::symbol(const std::string& name) const {
 }
 
 std::string native_cache_folder() {
-  std::string folder = environment_folder("SEICHE_NATIVE_CACHE", "");
-  if (folder.empty()) folder = environment_folder("XDG_CACHE_HOME", "/seiche/native");
-  if (folder.empty()) folder = environment_folder("HOME", "/.cache/seiche/native");
-  if (folder.empty()) return {};
+  std::vector<std::string> choices;
+  for (std::string folder : {environment_folder("SEICHE_NATIVE_CACHE", ""),
+                             environment_folder("XDG_CACHE_HOME", "/seiche/native"),
+                             environment_folder("HOME", "/.cache/seiche/native")})
+    if (!folder.empty()) choices.push_back(folder);
+  // Without a home (or an unwritable one): a folder of this user under the system's temp folder.
   std::error_code error;
-  std::filesystem::create_directories(folder, error);
-  return std::filesystem::is_directory(folder, error) ? folder : std::string();
+  const std::filesystem::path temporary = std::filesystem::temp_directory_path(error);
+  if (!error)
+    choices.push_back((temporary / ("seiche-native-" + std::to_string(getuid()))).string());
+  for (const std::string& folder : choices) {
+    std::filesystem::create_directories(folder, error);
+    if (std::filesystem::is_directory(folder, error) && access(folder.c_str(), W_OK) == 0)
+      return folder;
+    if (folder == choices.front() && !environment_folder("SEICHE_NATIVE_CACHE", "").empty())
+      return {};  // the folder the user named is not usable: say so rather than use another
+  }
+  return {};
 }
 
 NativeBuild build_native_library(const std::string& source) {
   const std::string folder = native_cache_folder();
-  if (folder.empty()) return NativeBuild{nullptr, {}, false, 0.0, "no cache folder for the library"};
+  if (folder.empty())
+    return NativeBuild{nullptr, {}, false, 0.0,
+                       "no writable cache folder for the library (SEICHE_NATIVE_CACHE, "
+                       "XDG_CACHE_HOME, HOME or the temp folder)"};
   char name[32];
   std::snprintf(name, sizeof name, "%016llx",
                 static_cast<unsigned long long>(fnv1a(source, fnv1a(build_identity()))));

@@ -9,7 +9,7 @@
 /// every operation rounds as the bytecode's), -fno-math-errno and -fno-trapping-math (as the
 /// kernel files: they change no value), -fopenmp-simd, -fPIC -shared, -std=c++20.
 /// The cache is $SEICHE_NATIVE_CACHE, else $XDG_CACHE_HOME/seiche/native, else
-/// $HOME/.cache/seiche/native. A library is written under a temporary name and renamed into place,
+/// $HOME/.cache/seiche/native, else (no usable home) $TMPDIR/seiche-native-UID. A library is written under a temporary name and renamed into place,
 /// so runs that compile the same source at once never load a half-written file.
 #include <memory>
 #include <string>
@@ -41,7 +41,8 @@ struct NativeBuild {
 /// Compiles `source` (or finds it in the cache) and loads it.
 NativeBuild build_native_library(const std::string& source);
 
-/// The cache folder (created if missing); empty when none can be made.
+/// The cache folder (created if missing); empty when none can be made, or when
+/// $SEICHE_NATIVE_CACHE names one that cannot be written.
 std::string native_cache_folder();
 
 }  // namespace seiche::exec

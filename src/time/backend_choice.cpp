@@ -13,6 +13,14 @@ std::string seconds_text(double seconds) {
   return text;
 }
 
+/// The compiler's lines joined with "; ", for one line of run.log.
+std::string one_line(std::string text) {
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  for (std::size_t at = text.find('\n'); at != std::string::npos; at = text.find('\n', at))
+    text.replace(at, 1, "; ");
+  return text;
+}
+
 std::string native_line(const NativeBackendReport& report) {
   const std::string on_bytecode =
       std::to_string(report.bytecode_stages) + " pair and " +
@@ -46,7 +54,7 @@ std::string choose_backend(BackendRequest request, double expected_particle_step
       diagnostics.error({"command line", 0, 0}, "--backend native: " + report.failure);
       return {};
     }
-    return "backend: bytecode (auto: no native backend: " + report.failure + ")";
+    return "backend: bytecode (auto: no native backend: " + one_line(report.failure) + ")";
   }
   executor.set_backend(std::move(native));
   return native_line(report);

@@ -68,6 +68,8 @@ TEST(NativeBackendChoice, AutoWithoutACompilerFallsBackToTheBytecodeAndSaysWhy) 
       backend_line_of("backend_auto_no_compiler", kFlagship, time::BackendRequest::Auto);
   EXPECT_EQ(line.rfind("backend: bytecode (auto: no native backend: the compiler failed", 0), 0u)
       << line;
+  EXPECT_NE(line.find(".failed.cpp:; cannot run the compiler '/nonexistent/c++')"), std::string::npos)
+      << line;
 }
 
 TEST(NativeBackendChoice, NativeWithoutACompilerIsAnErrorAndWritesNothing) {
