@@ -3,9 +3,10 @@
 ///
 /// The prepared code reuses registers; the writer gives every value it computes a name of its own
 /// (v<k> for the k-th instruction), so the function is straight-line code the C++ compiler keeps in
-/// registers. The code is cut into segments at each kernel operation; a value read in a later
-/// segment than its own, a kernel's distance and per-pair radius, and every stored value are also
-/// written to an array of the chunk's lanes (A<k>), which the later code reads.
+/// registers. The code is cut into segments at each called kernel (one without its shape's text;
+/// the others are written inline); a value read in a later segment than its own, a called
+/// kernel's distance and per-pair radius, and every stored value are also written to an array of
+/// the chunk's lanes (A<k>), which the later code reads.
 #include "native_source.hpp"
 
 #include "native_operations.hpp"
@@ -238,7 +239,7 @@ class PairSourceWriter {
 
   std::string function_text(const std::string& function_name) {
     for (const Step& step : steps_)
-      if (is_kernel(step)) kernel_outputs_.insert(step.outputs[0]);
+      if (is_called_kernel(step)) kernel_outputs_.insert(step.outputs[0]);
     function_name_ = function_name;
     std::ostringstream out;
     write_shapes(out);
@@ -286,7 +287,7 @@ class PairSourceWriter {
   }
 
   /// A kernel called through its batch function: the end of a segment.
-  bool is_kernel(const Step& step) const {
+  bool is_called_kernel(const Step& step) const {
     return is_kernel_op(step) && !inlined(prepared_.block_code[step.code_index].kernel);
   }
 
@@ -306,7 +307,7 @@ class PairSourceWriter {
   /// alone, in the order of the batch loop over one radius (kernel_definition.hpp).
   void write_kernel_prologues(std::ostringstream& out) const {
     for (const Step& step : steps_) {
-      if (!is_kernel_op(step) || is_kernel(step) || step.operands[1].value < 0) continue;
+      if (!is_kernel_op(step) || is_called_kernel(step) || step.operands[1].value < 0) continue;
       const Value& radius = values_[step.operands[1].value];
       if (radius.segment >= 0) continue;
       const plan::Instruction& in = prepared_.block_code[step.code_index];
@@ -348,7 +349,7 @@ class PairSourceWriter {
 
   void write_kernel_pointers(std::ostringstream& out) {
     for (const Step& step : steps_) {
-      if (!is_kernel(step)) continue;
+      if (!is_called_kernel(step)) continue;
       const plan::Instruction& in = prepared_.block_code[step.code_index];
       const bool at_radius = values_[step.operands[1].value].segment < 0;
       const std::size_t slot = bindings_.kernels.size();
@@ -364,7 +365,7 @@ class PairSourceWriter {
     for (int segment = 0; segment <= segment_; ++segment) {
       std::ostringstream body;
       bool reads_j = false;
-      for (; next < steps_.size() && steps_[next].segment == segment && !is_kernel(steps_[next]);
+      for (; next < steps_.size() && steps_[next].segment == segment && !is_called_kernel(steps_[next]);
            ++next)
         reads_j = write_step(steps_[next], body) || reads_j;
       if (!body.str().empty()) {
@@ -372,7 +373,7 @@ class PairSourceWriter {
         if (reads_j) out << "        const int j = static_cast<int>(nb[l]);\n";
         out << body.str() << "      }\n";
       }
-      if (next < steps_.size() && is_kernel(steps_[next])) write_kernel_call(steps_[next++], out);
+      if (next < steps_.size() && is_called_kernel(steps_[next])) write_kernel_call(steps_[next++], out);
     }
   }
 

@@ -8,9 +8,10 @@
 /// bytecode; the compiler runs with -ffp-contract=off), each store summed over j in list order.
 /// What differs is where the values live: a pair's values stay in CPU registers through one loop
 /// over a particle's neighbours (vectorised by the compiler, `omp simd`), instead of one pass over
-/// a block of memory per instruction. The loop is cut at each kernel operation, which calls the
-/// kernel's own batch function (the registry's, whatever kernel the case names): a value that
-/// crosses a cut is kept in an array of the chunk's lanes.
+/// a block of memory per instruction. A kernel is inlined from its shape's source text
+/// (SEICHE_KERNEL_SHAPE, kernel_definition.hpp), with the batch loop's operations; a kernel
+/// registered without one is called through its batch function, which cuts the loop there: a
+/// value that crosses a cut is kept in an array of the chunk's lanes.
 ///
 /// The generated function's signature (NativePairFunction):
 ///   void f(const double* const* field,     // the arrays NativeBindings::fields names
