@@ -1,6 +1,7 @@
 /// \file
-/// \brief The native backend (executor.hpp, make_native_backend): the plan's pair stages as one
-/// generated translation unit, compiled once; everything else on the bytecode backend.
+/// \brief The native backend (executor.hpp, make_native_backend): the plan's pair and pointwise
+/// stages as one generated translation unit, compiled once; everything else on the bytecode
+/// backend.
 #include <omp.h>
 
 #include <optional>
@@ -73,7 +74,6 @@ std::optional<std::string> stage_source(const plan::Stage& stage, int dimension,
 std::unique_ptr<Backend> make_native_backend(const plan::Plan& plan, NativeBackendReport& report) {
   report = NativeBackendReport{};
   std::unordered_map<const plan::Stage*, exec::NativeStage> stages;
-  std::unordered_map<const plan::Stage*, std::string> function_names;
   std::string source = exec::native_prelude();
   for (const plan::Program* program : plan::plan_programs(plan))
     for (const plan::Stage& stage : program->stages) {
@@ -81,8 +81,9 @@ std::unique_ptr<Backend> make_native_backend(const plan::Plan& plan, NativeBacke
       exec::NativeStage native;
       native.code = exec::prepare_code(stage);
       const bool pair = stage.kind == plan::Stage::Kind::Pair;
-      const std::string name = "seiche_stage_" + std::to_string(stages.size());
-      const std::optional<std::string> text = stage_source(stage, plan.dimension, name, native);
+      native.function_name = "seiche_stage_" + std::to_string(stages.size());
+      const std::optional<std::string> text =
+          stage_source(stage, plan.dimension, native.function_name, native);
       if (!text) {
         ++(pair ? report.bytecode_stages : report.bytecode_pointwise_stages);
         continue;
@@ -90,7 +91,6 @@ std::unique_ptr<Backend> make_native_backend(const plan::Plan& plan, NativeBacke
       ++(pair ? report.native_stages : report.native_pointwise_stages);
       source += "\n" + *text;
       native.kernels = exec::native_kernel_functions(native.bindings, plan.dimension);
-      function_names.emplace(&stage, name);
       stages.emplace(&stage, std::move(native));
     }
   if (report.native_stages == 0) {  // no pair stage: not worth a compile, all on the bytecode
@@ -107,9 +107,9 @@ std::unique_ptr<Backend> make_native_backend(const plan::Plan& plan, NativeBacke
     return nullptr;
   }
   for (auto& [stage, native] : stages) {
-    void* function = build.library->symbol(function_names.at(stage));
+    void* function = build.library->symbol(native.function_name);
     if (function == nullptr) {
-      report.failure = "the library " + build.path + " lacks " + function_names.at(stage);
+      report.failure = "the library " + build.path + " lacks " + native.function_name;
       return nullptr;
     }
     if (stage->kind == plan::Stage::Kind::Pair)

@@ -2,6 +2,7 @@
 /// \file
 /// \brief The stages of the native backend: each one's prepared code, generated function and
 /// bindings, and how it runs.
+#include <string>
 #include <vector>
 
 #include "native_source.hpp"
@@ -12,6 +13,7 @@ namespace seiche::exec {
 
 struct NativeStage {
   PreparedCode code;  ///< what the function was generated from (stores, uniforms)
+  std::string function_name;  ///< its `extern "C"` name in the library
   NativeBindings bindings;
   NativePairFunction pair = nullptr;            ///< a pair stage's function
   NativePointwiseFunction pointwise = nullptr;  ///< a pointwise stage's function
