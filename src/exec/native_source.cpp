@@ -204,6 +204,7 @@ class PairSourceWriter {
     if (kernel && !call) inlined_kernels_.insert(in.kernel);
     if (call) {
       values_[value].array = true;  // the batch function writes the array
+      kernel_outputs_.insert(value);
       if (!mark_kernel_inputs(step)) return false;
       ++segment_;
     }
@@ -238,8 +239,6 @@ class PairSourceWriter {
   bool is_kernel_output(int value) const { return kernel_outputs_.count(value) > 0; }
 
   std::string function_text(const std::string& function_name) {
-    for (const Step& step : steps_)
-      if (is_called_kernel(step)) kernel_outputs_.insert(step.outputs[0]);
     function_name_ = function_name;
     std::ostringstream out;
     write_shapes(out);

@@ -64,10 +64,7 @@ ResolvedLoads resolve_loads(const std::vector<plan::Instruction>& code, StageCon
 }
 
 int stage_threads(const PreparedCode& prepared, int threads, std::size_t count) {
-  for (const plan::Instruction& in : prepared.block_code)
-    if (in.op == plan::OpCode::Data1 || in.op == plan::OpCode::Data2 ||
-        in.op == plan::OpCode::Data3)
-      return threads;
+  if (prepared.calls_data) return threads;
   const std::size_t wanted = std::max<std::size_t>(1, count / kParticlesPerThread);
   return static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), wanted));
 }

@@ -358,6 +358,8 @@ class RegisterAllocation {
     in.dst = static_cast<std::uint16_t>(physical_[k]);
     prepared_.block_code.push_back(in);
     prepared_.fused.push_back(fusion_.fused[k]);
+    prepared_.calls_data = prepared_.calls_data || in.op == plan::OpCode::Data1 ||
+                           in.op == plan::OpCode::Data2 || in.op == plan::OpCode::Data3;
     if (live_last_use_[k] < 0)
       free_registers_.push_back(in.dst);  // a dead value: its register is free again
   }

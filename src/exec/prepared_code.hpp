@@ -51,6 +51,7 @@ struct PreparedCode {
   std::vector<std::uint16_t> store_registers;  ///< stage.stores[k].reg, renumbered
   std::uint16_t reduction_register = 0;        ///< renumbered
   int register_count = 0;
+  bool calls_data = false;  ///< a Data1-3 instruction (a raster, the fetch) is in block_code
 };
 
 /// Renumbers and splits the code of `stage` (checked by check_stage). Throws std::logic_error when

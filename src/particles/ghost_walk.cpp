@@ -97,7 +97,7 @@ class GhostBoundary::Walk {
       if (!near && !is_listed) continue;
       const walls::WallPoint closest = near ? closest_point(k) : wall.closest(ring, point, reach_);
       const bool on_inner_side = closest.signed_distance <= 0.0;
-      const bool ghost = !wall.surely_beyond(ring, point, largest_radius_) && on_inner_side &&
+      const bool ghost = boundary_.walk_within_radius_[k] != 0 && on_inner_side &&
                          -closest.signed_distance < largest_radius_;
       const bool candidate = on_inner_side && -closest.signed_distance < reach_;
       const auto reflection = [&] { return ring_image(k, r, closest); };
@@ -110,8 +110,12 @@ class GhostBoundary::Walk {
   /// The closest points of ring `ring` to the real particles not surely beyond it, into the
   /// boundary's scratch: independent read-only queries (a polygon's nearest edge is most of a
   /// walk's time), so they run in parallel; the decisions stay in particle order in ring().
+  /// Also whether each is not surely beyond the largest radius (the ghost rule's first test):
+  /// following, that is the test made here; creating, it is made for the near particles only,
+  /// the only ones ring() decides for.
   void find_closest_points(const walls::ClosestPointWall& wall, int ring) {
     boundary_.walk_near_.assign(real_, 0);
+    boundary_.walk_within_radius_.assign(real_, 0);
     boundary_.walk_closest_.resize(5 * real_);
     const double near_reach = create_ ? reach_ : largest_radius_;
     const auto count = static_cast<std::ptrdiff_t>(real_);
@@ -125,6 +129,8 @@ class GhostBoundary::Walk {
       stored[2] = closest.normal[0], stored[3] = closest.normal[1];
       stored[4] = closest.signed_distance;
       boundary_.walk_near_[k] = 1;
+      boundary_.walk_within_radius_[k] =
+          create_ ? !wall.surely_beyond(ring, point, largest_radius_) : 1;
     }
   }
 

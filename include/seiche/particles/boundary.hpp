@@ -191,8 +191,10 @@ class GhostBoundary : public PairFilter {
   std::vector<Candidate> candidates_;
   std::vector<char> is_ghost_;                ///< per candidate
   /// Scratch of the walk along a ring (ghost_walk.cpp), kept so that a step allocates nothing:
-  /// per real particle, whether it is near the ring and its closest point there (5 doubles).
+  /// per real particle, whether it is near the ring, whether it is not surely beyond the largest
+  /// radius, and its closest point there (5 doubles).
   std::vector<char> walk_near_;
+  std::vector<char> walk_within_radius_;
   std::vector<double> walk_closest_;
   std::vector<std::int32_t> slots_;           ///< per candidate: ghost index or -1
   std::vector<std::uint32_t> candidate_sources_;
