@@ -99,7 +99,9 @@ void Executor::set_neighbour_skin(double fraction) {
 bool Executor::refine_neighbours(FieldId radius) {
   if (!skin_in_use_) return false;
   const bool with_ghosts = ghosts_ != nullptr && !ghosts_->empty();
-  if (with_ghosts && !ghosts_->follow(store_, radius)) return false;
+  // The ghosts' other fields: refresh_ghosts fills what each pair stage reads at j.
+  if (with_ghosts && !ghosts_->follow(store_, radius, 0.0, GhostBoundary::Fill::PositionAndRadius))
+    return false;
   return search_.refine(store_, radius, with_ghosts ? ghosts_->candidate_points() : ImagePoints{});
 }
 

@@ -44,7 +44,7 @@ class NativeBackend final : public Backend {
     StageContext resolved = context;
     if (resolved.threads <= 0) resolved.threads = omp_get_max_threads();
     if (stage.kind == plan::Stage::Kind::Pair)
-      exec::run_native_pair_stage(stage, *native->native, resolved, pair_results_);
+      exec::run_native_pair_stage(stage, *native->native, resolved, pair_results_, hoisted_);
     else
       exec::run_native_pointwise_stage(stage, *native->native, resolved);
   }
@@ -55,6 +55,7 @@ class NativeBackend final : public Backend {
   std::unordered_map<const plan::Stage*, exec::NativeStage> stages_;
   std::unique_ptr<Backend> bytecode_ = make_bytecode_backend();
   std::vector<std::vector<double>> pair_results_;
+  std::vector<std::vector<double>> hoisted_;  ///< a pair stage's values of j alone
 };
 
 bool is_native_candidate(const plan::Stage& stage) {
@@ -112,9 +113,18 @@ std::unique_ptr<Backend> make_native_backend(const plan::Plan& plan, NativeBacke
       report.failure = "the library " + build.path + " lacks " + native.function_name;
       return nullptr;
     }
-    if (stage->kind == plan::Stage::Kind::Pair)
+    if (stage->kind == plan::Stage::Kind::Pair) {
       native.pair = reinterpret_cast<exec::NativePairFunction>(function);
-    else
+      if (native.bindings.hoisted > 0) {
+        void* hoist = build.library->symbol(native.function_name + "_hoist");
+        if (hoist == nullptr) {
+          report.failure = "the library " + build.path + " lacks " + native.function_name + "_hoist";
+          return nullptr;
+        }
+        native.hoist = reinterpret_cast<exec::NativePointwiseFunction>(hoist);
+        report.hoisted_values += native.bindings.hoisted;
+      }
+    } else
       native.pointwise = reinterpret_cast<exec::NativePointwiseFunction>(function);
   }
   return std::make_unique<NativeBackend>(std::move(build.library), std::move(stages));

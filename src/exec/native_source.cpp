@@ -93,12 +93,14 @@ struct Value {
   std::string name;    ///< its C++ variable (or expression: a field at i, a uniform)
   int segment = -1;    ///< the segment that computes it; -1: known before any (i or uniform)
   bool array = false;  ///< also kept in the array A<name> over the chunk's lanes
+  bool of_i = false;   ///< a field at i or the id of i (segment -1, not a uniform)
 };
 
 /// One operand as the generated code reads it.
 struct Operand {
   int value = -1;    ///< index into the values, or -1 for a field read at j
   std::string text;  ///< the field read at j (f<slot>[j])
+  int slot = -1;     ///< the field read at j: its binding slot
 };
 
 /// One emitted instruction of the prepared code.
@@ -126,7 +128,8 @@ class PairSourceWriter {
       values_[value].array = true;
       stored_.push_back(value);
     }
-    return function_text(function_name);
+    choose_hoisted();
+    return function_text(function_name) + hoist_text(function_name);
   }
 
  private:
@@ -151,7 +154,9 @@ class PairSourceWriter {
   int field_at_i(int field, int component) {
     const int slot = field_slot(field, component);
     read_at_i_.emplace(slot);
-    return add_value(numbered("fi", static_cast<std::size_t>(slot)), -1);
+    const int value = add_value(numbered("fi", static_cast<std::size_t>(slot)), -1);
+    values_[value].of_i = true;
+    return value;
   }
 
   Operand operand(std::size_t k, int o) {
@@ -159,10 +164,12 @@ class PairSourceWriter {
     const FusedOperands& fused = prepared_.fused[k];
     if (o < 2 && fused.source[o] == OperandSource::FieldAtI)
       return Operand{field_at_i(fused.field[o], fused.component[o]), {}};
-    if (o < 2 && fused.source[o] == OperandSource::FieldAtJ)
-      return Operand{-1, numbered("f", static_cast<std::size_t>(field_slot(fused.field[o], fused.component[o]))) + "[j]"};
+    if (o < 2 && fused.source[o] == OperandSource::FieldAtJ) {
+      const int slot = field_slot(fused.field[o], fused.component[o]);
+      return Operand{-1, numbered("f", static_cast<std::size_t>(slot)) + "[j]", slot};
+    }
     const std::uint16_t reg = o == 0 ? in.a : (o == 1 ? in.b : in.c);
-    return Operand{register_value_[reg], {}};
+    return Operand{register_value_[reg], {}, -1};
   }
 
   /// Records instruction k: its operands' values and the values it writes.
@@ -185,6 +192,7 @@ class PairSourceWriter {
     } else if (in.op == OpCode::LoadId) {
       uses_id_ = true;
       register_value_[in.dst] = add_value("id_i", -1);
+      values_[register_value_[in.dst]].of_i = true;
       return true;
     } else if (in.op == OpCode::Data1 || in.op == OpCode::Data2 || in.op == OpCode::Data3 ||
                in.op == OpCode::Constant || in.op == OpCode::LoadScalar) {
@@ -368,7 +376,7 @@ class PairSourceWriter {
            ++next)
         reads_j = write_step(steps_[next], body) || reads_j;
       if (!body.str().empty()) {
-        out << "#pragma omp simd\n      for (int l = 0; l < n; ++l) {\n";
+        out << "SEICHE_PAIR_SIMD\n      for (int l = 0; l < n; ++l) {\n";
         if (reads_j) out << "        const int j = static_cast<int>(nb[l]);\n";
         out << body.str() << "      }\n";
       }
@@ -376,12 +384,20 @@ class PairSourceWriter {
     }
   }
 
-  /// One instruction in its segment's loop; true when it reads a field at j.
+  /// One instruction in its segment's loop; true when it reads a field at j. A value of j alone
+  /// that is hoisted is read from its array; one needed only by hoisted values is not written.
   bool write_step(const Step& step, std::ostringstream& body) {
+    const std::size_t index = static_cast<std::size_t>(&step - steps_.data());
+    if (!pair_live_[index]) return false;
     const plan::Instruction& in = prepared_.block_code[step.code_index];
     const FusedOperands& fused = prepared_.fused[step.code_index];
     bool reads_j = false;
-    if (fused.distance_dimension > 0) {
+    const auto hoisted = hoisted_slot_.find(step.outputs[0]);
+    if (hoisted != hoisted_slot_.end()) {
+      body << "        const double " << values_[step.outputs[0]].name << " = f" << hoisted->second
+           << "[j];\n";
+      reads_j = true;
+    } else if (fused.distance_dimension > 0) {
       const Value& root = values_[step.outputs.back()];
       for (int c = 0; c < fused.distance_dimension; ++c) {
         const int slot = field_slot(fused.field[0], c);
@@ -419,6 +435,142 @@ class PairSourceWriter {
     return reads_j;
   }
 
+  // --- values of j alone, computed once per particle ---------------------------------------
+  //
+  // A value that depends on the neighbour j alone (fields at j and uniforms: no distance, kernel,
+  // field at i or id) is the same in every pair that j is in. The costly ones are computed once
+  // per particle before the pass, by the function <name>_hoist over every particle of the store
+  // (ghosts included), into arrays the pair loop reads at j: one gather instead of the gathers
+  // of its fields, and no division or function call per pair. Its operations and operands are
+  // the pair loop's, so the values are bitwise the same.
+
+  static bool is_costly(OpCode op) {
+    switch (op) {
+      case OpCode::Add: case OpCode::Subtract: case OpCode::Multiply: case OpCode::Negate:
+      case OpCode::Less: case OpCode::LessEqual: case OpCode::Greater:
+      case OpCode::GreaterEqual: case OpCode::Equal: case OpCode::NotEqual: case OpCode::And:
+      case OpCode::Or: case OpCode::Select: case OpCode::Minimum: case OpCode::Maximum:
+      case OpCode::Abs: case OpCode::Sign: case OpCode::LoadFieldJ: return false;
+      default: return true;  // a division, a root, a power or a function of libm
+    }
+  }
+
+  int producer(int value) const { return value >= 0 ? producer_[value] : -1; }
+
+  /// Whether step s (its producers decided) computes a value of j alone.
+  bool of_j_alone(std::size_t s) const {
+    const Step& step = steps_[s];
+    if (prepared_.fused[step.code_index].distance_dimension > 0 || is_kernel_op(step)) return false;
+    for (const Operand& used : step.operands) {
+      if (used.value < 0) continue;  // a field at j
+      if (values_[used.value].segment < 0) {
+        if (values_[used.value].of_i) return false;
+        continue;  // a uniform
+      }
+      const int from = producer(used.value);
+      if (from < 0 || !j_alone_[from]) return false;
+    }
+    return true;
+  }
+
+  /// Worth an array: a costly operation, or fields of two or more slots at j (gathers saved).
+  bool worth_hoisting(int value) const {
+    std::set<int> slots;
+    bool costly = false;
+    std::vector<int> pending{producer(value)};
+    std::set<int> seen;
+    while (!pending.empty()) {
+      const int s = pending.back();
+      pending.pop_back();
+      if (s < 0 || !seen.insert(s).second) continue;
+      const plan::Instruction& in = prepared_.block_code[steps_[s].code_index];
+      costly = costly || is_costly(in.op);
+      if (in.op == OpCode::LoadFieldJ) slots.insert(load_slot(in));
+      for (const Operand& used : steps_[s].operands) {
+        if (used.value < 0) slots.insert(used.slot);
+        else pending.push_back(producer(used.value));
+      }
+    }
+    return costly || slots.size() >= 2;
+  }
+
+  int load_slot(const plan::Instruction& in) const { return slots_.at({in.field, in.component}); }
+
+  /// Decides which values of j alone are hoisted (those read by a step that is not, or stored,
+  /// and worth it), which steps the pair loop still computes and which the hoist function does.
+  void choose_hoisted() {
+    const std::size_t count = steps_.size();
+    producer_.assign(values_.size(), -1);
+    for (std::size_t s = 0; s < count; ++s)
+      for (int value : steps_[s].outputs) producer_[value] = static_cast<int>(s);
+    j_alone_.assign(count, false);
+    for (std::size_t s = 0; s < count; ++s) j_alone_[s] = of_j_alone(s);
+    std::set<int> chosen;
+    const auto consider = [&](int value) {
+      const int from = producer(value);
+      if (from >= 0 && j_alone_[from] && worth_hoisting(value)) chosen.insert(value);
+    };
+    for (std::size_t s = 0; s < count; ++s)
+      if (!j_alone_[s])
+        for (const Operand& used : steps_[s].operands) consider(used.value);
+    for (int value : stored_) consider(value);
+    for (int value : chosen) {  // in code order: values are numbered as they are made
+      hoisted_slot_[value] = field_slot(kHoistedField, static_cast<int>(hoisted_.size()));
+      hoisted_.push_back(value);
+    }
+    bindings_.hoisted = static_cast<int>(hoisted_.size());
+    // The pair loop computes every step that is not of j alone, and what they read, except
+    // through a hoisted value; the hoist function computes what the hoisted values read.
+    pair_live_.assign(count, false);
+    hoist_live_.assign(count, false);
+    for (std::size_t s = 0; s < count; ++s) pair_live_[s] = !j_alone_[s];
+    for (int value : stored_) pair_live_[producer(value)] = true;
+    for (int value : hoisted_) hoist_live_[producer(value)] = true;
+    for (std::size_t s = count; s-- > 0;) {
+      const bool through = pair_live_[s] && hoisted_slot_.count(steps_[s].outputs[0]) == 0;
+      for (const Operand& used : steps_[s].operands) {
+        const int from = producer(used.value);
+        if (from < 0) continue;
+        if (through) pair_live_[from] = true;
+        if (hoist_live_[s]) hoist_live_[from] = true;
+      }
+    }
+  }
+
+  /// The hoist function (NativePointwiseFunction's signature; `stores` are the hoisted arrays),
+  /// or nothing when no value is hoisted.
+  std::string hoist_text(const std::string& function_name) const {
+    if (hoisted_.empty()) return {};
+    std::ostringstream out;
+    out << "extern \"C\" void " << function_name
+        << "_hoist(const double* const* field, const double* uniform, const std::uint64_t*,\n"
+           "    double* const* stores, std::size_t begin, std::size_t end) {\n";
+    for (std::size_t s = 0; s < bindings_.fields.size(); ++s)
+      if (bindings_.fields[s].first != kHoistedField)
+        out << "  const double* const f" << s << " = field[" << s << "];\n";
+    for (std::uint16_t reg : uniforms_)
+      out << "  const double u" << reg << " = uniform[" << reg << "];\n";
+    out << "#pragma omp simd\n  for (std::size_t j = begin; j < end; ++j) {\n";
+    for (std::size_t s = 0; s < steps_.size(); ++s) {
+      if (!hoist_live_[s]) continue;
+      const plan::Instruction& in = prepared_.block_code[steps_[s].code_index];
+      std::string text;
+      if (in.op == OpCode::LoadFieldJ) {
+        text = numbered("f", static_cast<std::size_t>(load_slot(in))) + "[j]";
+      } else {
+        std::vector<std::string> texts;
+        for (const Operand& used : steps_[s].operands)
+          texts.push_back(used.value < 0 ? used.text : values_[used.value].name);
+        text = *operation_text(in.op, texts);
+      }
+      out << "    const double " << values_[steps_[s].outputs[0]].name << " = " << text << ";\n";
+    }
+    for (std::size_t m = 0; m < hoisted_.size(); ++m)
+      out << "    stores[" << m << "][j] = " << values_[hoisted_[m]].name << ";\n";
+    out << "  }\n}\n";
+    return out.str();
+  }
+
   void write_kernel_call(const Step& step, std::ostringstream& out) {
     const std::size_t slot = kernel_slot_.at(step.code_index);
     const std::string radius = bindings_.kernels[slot].at_radius
@@ -442,6 +594,10 @@ class PairSourceWriter {
   std::map<std::size_t, std::size_t> kernel_slot_;
   std::set<KernelId> inlined_kernels_;
   std::string function_name_;
+  std::vector<int> producer_;  ///< per value: the step that computes it, or -1
+  std::vector<bool> j_alone_, pair_live_, hoist_live_;  ///< per step
+  std::vector<int> hoisted_;             ///< the hoisted values, in order of their arrays
+  std::map<int, int> hoisted_slot_;      ///< hoisted value -> its binding slot
   bool uses_id_ = false;
   int segment_ = 0;
 };

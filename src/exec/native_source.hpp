@@ -39,9 +39,17 @@ using NativePairFunction = void (*)(const double* const* field, const double* un
                                     const void* const* kernels, std::size_t begin,
                                     std::size_t end);
 
+/// The plan field of a binding that is a hoisted value's array (its component: the array's
+/// index), not a field of the store.
+constexpr int kHoistedField = -1;
+
 /// What a generated function reads, in the order of its argument arrays.
 struct NativeBindings {
-  std::vector<std::pair<int, int>> fields;  ///< field[k]: (plan field, component)
+  /// field[k]: (plan field, component), or (kHoistedField, m): hoisted array m.
+  std::vector<std::pair<int, int>> fields;
+  /// A pair stage's values of j alone computed once per particle by <name>_hoist (a
+  /// NativePointwiseFunction writing array m to stores[m][j]) over the whole store.
+  int hoisted = 0;
   struct KernelCall {
     KernelId kernel = KernelId::WendlandC2;
     bool gradient = false;   ///< KernelGradientFactor, else KernelValue
@@ -52,7 +60,8 @@ struct NativeBindings {
 
 /// The C++ source of `function_name` for a pair stage and its prepared code, or nullopt when the
 /// stage uses what the generator does not write (a data function call); the bytecode runs it
-/// then. Fills `bindings`.
+/// then. Fills `bindings`. With bindings.hoisted > 0 the source also defines
+/// `function_name`_hoist, which must run over every particle before the pair function.
 std::optional<std::string> native_pair_source(const PreparedCode& prepared, int dimension,
                                               const std::string& function_name,
                                               NativeBindings& bindings);

@@ -28,10 +28,14 @@ std::vector<const void*> native_kernel_functions(const NativeBindings& bindings,
 
 namespace {
 
-std::vector<const double*> field_arrays(const NativeStage& native, StageContext& context) {
+/// The arrays of the bindings: fields of the store, and the `hoisted` arrays.
+std::vector<const double*> field_arrays(const NativeStage& native, StageContext& context,
+                                        const std::vector<std::vector<double>>* hoisted = nullptr) {
   std::vector<const double*> fields;
   for (const auto& [field, component] : native.bindings.fields)
-    fields.push_back(context.store.component(context.store_field[field], component));
+    fields.push_back(field == kHoistedField
+                         ? hoisted->at(static_cast<std::size_t>(component)).data()
+                         : context.store.component(context.store_field[field], component));
   return fields;
 }
 
@@ -63,11 +67,35 @@ void run_native_pointwise_stage(const plan::Stage& stage, const NativeStage& nat
   }
 }
 
+namespace {
+
+/// The stage's values of j alone at every particle of the store (real and ghost) into `hoisted`.
+void run_hoist(const NativeStage& native, StageContext& context,
+               const std::vector<const double*>& fields, const std::vector<double>& uniform,
+               std::vector<std::vector<double>>& hoisted) {
+  const std::size_t count = context.store.size();
+  std::vector<double*> arrays;
+  for (std::vector<double>& array : hoisted) arrays.push_back(array.data());
+  const std::uint64_t* ids = context.store.ids();
+#pragma omp parallel num_threads(stage_threads(native.code, context.threads, count))
+  {
+    std::size_t begin = 0, end = 0;
+    slice(0, count, omp_get_thread_num(), omp_get_num_threads(), begin, end);
+    native.hoist(fields.data(), uniform.data(), ids, arrays.data(), begin, end);
+  }
+}
+
+}  // namespace
+
 void run_native_pair_stage(const plan::Stage& stage, const NativeStage& native,
-                           StageContext& context, std::vector<std::vector<double>>& results) {
+                           StageContext& context, std::vector<std::vector<double>>& results,
+                           std::vector<std::vector<double>>& hoisted) {
   const PairTargets targets = pair_targets(stage, native.code, context, results);
-  const std::vector<const double*> fields = field_arrays(native, context);
+  hoisted.resize(static_cast<std::size_t>(native.bindings.hoisted));
+  for (std::vector<double>& array : hoisted) array.resize(context.store.size());
+  const std::vector<const double*> fields = field_arrays(native, context, &hoisted);
   const std::vector<double> uniform = uniform_values(native, context);
+  if (native.hoist != nullptr) run_hoist(native, context, fields, uniform, hoisted);
   const NeighbourList& list = *targets.list;
   const std::uint64_t* ids = context.store.ids();
   const auto make_runner = [&] {

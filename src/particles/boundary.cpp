@@ -156,19 +156,20 @@ void GhostBoundary::rebuild(ParticleStore& store, FieldId radius_field, double u
   walk(store, largest, std::max(margin, 0.0),
        true);  // cannot fail: every image of reach Rmax is one of reach Rmax + margin
   built_real_ = store.real_count();
-  place_ghosts(store);
+  place_ghosts(store, Fill::EveryField, radius_field);
 }
 
-bool GhostBoundary::follow(ParticleStore& store, FieldId radius_field, double uniform_radius) {
+bool GhostBoundary::follow(ParticleStore& store, FieldId radius_field, double uniform_radius,
+                           Fill fill) {
   if (store.real_count() != built_real_) return false;
   const double largest = largest_real_radius(store, radius_field, uniform_radius);
   for (auto& wall : walls_) wall->fit(largest);
   if (!walk(store, largest, 0.0, false)) return false;
-  place_ghosts(store);
+  place_ghosts(store, fill, radius_field);
   return true;
 }
 
-void GhostBoundary::place_ghosts(ParticleStore& store) {
+void GhostBoundary::place_ghosts(ParticleStore& store, Fill fill, FieldId radius_field) {
   const std::size_t real = store.real_count(), count = candidates_.size();
   images_.clear();
   slots_.assign(count, -1);
@@ -182,9 +183,14 @@ void GhostBoundary::place_ghosts(ParticleStore& store) {
   store.resize_ghosts(images_.size());
   std::uint64_t* ids = store.mutable_ids();
   for (std::size_t g = 0; g < images_.size(); ++g) ids[real + g] = ids[images_[g].source];
-  std::vector<FieldId> every_field(store.field_count());
-  for (FieldId f = 0; f < store.field_count(); ++f) every_field[f] = f;
-  refresh(store, every_field);
+  std::vector<FieldId> fields{store.position()};
+  if (fill == Fill::EveryField) {
+    fields.resize(store.field_count());
+    for (FieldId f = 0; f < store.field_count(); ++f) fields[f] = f;
+  } else if (radius_field >= 0 && radius_field != store.position()) {
+    fields.push_back(radius_field);
+  }
+  refresh(store, fields);
 
   const double* x[3] = {nullptr, nullptr, nullptr};
   for (int a = 0; a < dimension_; ++a) x[a] = store.component(store.position(), a);

@@ -42,6 +42,30 @@ std::size_t select_scalar(const double* point, double radius, double skin,
   return found;
 }
 
+template <int D>
+std::size_t filter_scalar(const double* point, double radius, const double* const* coordinates,
+                          const double* radii, const std::uint32_t* first,
+                          const std::uint32_t* last, std::uint32_t* out) {
+  std::size_t found = 0;
+  for (const std::uint32_t* k = first; k < last; ++k) {
+    const std::uint32_t j = *k;
+    const double dx = point[0] - coordinates[0][j];
+    double squared = dx * dx;
+    if constexpr (D >= 2) {
+      const double dy = point[1] - coordinates[1][j];
+      squared += dy * dy;
+    }
+    if constexpr (D == 3) {
+      const double dz = point[2] - coordinates[2][j];
+      squared += dz * dz;
+    }
+    const double reach = radius > radii[j] ? radius : radii[j];  // within_support
+    out[found] = j;
+    found += squared < reach * reach ? 1 : 0;
+  }
+  return found;
+}
+
 #ifdef SEICHE_HAVE_AVX512_SCAN
 /// 8 candidates per step; the last step loads under a mask (nothing read past `end`). The
 /// operations are those of select_scalar, lane by lane: vsubpd, vmulpd, vaddpd, vmaxpd (which
@@ -96,6 +120,48 @@ __attribute__((target("avx512f,avx512vl"))) std::size_t select_avx512(
   return found;
 }
 
+/// values[index[l]] in the lanes of `lanes`, 0 in the others.
+__attribute__((target("avx512f,avx512vl"))) inline __m512d gathered(const double* values,
+                                                                    __m256i index,
+                                                                    __mmask8 lanes) {
+  return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), lanes, index, values, 8);
+}
+
+/// The candidate filter, 8 candidates per step: the same operations as filter_scalar, lane by
+/// lane (see select_avx512), with the positions and radii gathered at the candidates' indices.
+template <int D>
+__attribute__((target("avx512f,avx512vl"))) std::size_t filter_avx512(
+    const double* point, double radius, const double* const* coordinates, const double* radii,
+    const std::uint32_t* first, const std::uint32_t* last, std::uint32_t* out) {
+  const __m512d px = _mm512_set1_pd(point[0]);
+  const __m512d py = _mm512_set1_pd(D >= 2 ? point[1] : 0.0);
+  const __m512d pz = _mm512_set1_pd(D == 3 ? point[2] : 0.0);
+  const __m512d radius_i = _mm512_set1_pd(radius);
+  std::size_t found = 0;
+  for (const std::uint32_t* k = first; k < last; k += 8) {
+    const auto remaining = static_cast<unsigned>(last - k);
+    const __mmask8 lanes = remaining >= 8 ? __mmask8(0xff) : __mmask8((1u << remaining) - 1u);
+    const __m256i index = _mm256_maskz_loadu_epi32(lanes, k);
+    const __m512d dx = _mm512_sub_pd(px, gathered(coordinates[0], index, lanes));
+    __m512d squared = _mm512_mul_pd(dx, dx);
+    if constexpr (D >= 2) {
+      const __m512d dy = _mm512_sub_pd(py, gathered(coordinates[1], index, lanes));
+      squared = _mm512_add_pd(squared, _mm512_mul_pd(dy, dy));
+    }
+    if constexpr (D == 3) {
+      const __m512d dz = _mm512_sub_pd(pz, gathered(coordinates[2], index, lanes));
+      squared = _mm512_add_pd(squared, _mm512_mul_pd(dz, dz));
+    }
+    const __m512d reach = _mm512_maskz_max_pd(__mmask8(0xff), radius_i, gathered(radii, index, lanes));
+    const __mmask8 selected =
+        _mm512_mask_cmp_pd_mask(lanes, squared, _mm512_mul_pd(reach, reach), _CMP_LT_OQ);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + found),
+                        _mm256_maskz_compress_epi32(selected, index));
+    found += static_cast<std::size_t>(__builtin_popcount(selected));
+  }
+  return found;
+}
+
 bool cpu_has_avx512() {
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
@@ -119,6 +185,23 @@ SelectFunction select_function(int dimension) {
                             : &select_avx512<3>;
 #endif
   return scalar_select_function(dimension);
+}
+
+FilterFunction scalar_filter_function(int dimension) {
+  return dimension == 1   ? &filter_scalar<1>
+         : dimension == 2 ? &filter_scalar<2>
+                          : &filter_scalar<3>;
+}
+
+FilterFunction filter_function(int dimension) {
+#ifdef SEICHE_HAVE_AVX512_SCAN
+  static const bool avx512 = cpu_has_avx512();
+  if (avx512)
+    return dimension == 1   ? &filter_avx512<1>
+           : dimension == 2 ? &filter_avx512<2>
+                            : &filter_avx512<3>;
+#endif
+  return scalar_filter_function(dimension);
 }
 
 }  // namespace seiche::candidate_scan

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// \brief (internal) The inner loop of the neighbour-list build: from a run of points contiguous
-/// in cell order, select those within reach of one point i, i.e. with
+/// \brief (internal) The inner loops of the neighbour-list build and of the candidate filter.
+/// The build: from a run of points contiguous in cell order, select those within reach of one
+/// point i, i.e. with
 ///   dx*dx + dy*dy + dz*dz < max(R_i + skin, R_j + skin)^2
 /// (summed in that order, dx = x_i - x_j: the rule of `within_support`, widened by the skin).
 ///
@@ -42,5 +43,21 @@ using SelectFunction = std::size_t (*)(const double* point, double radius, doubl
 SelectFunction select_function(int dimension);
 /// The scalar implementation (for tests: it must equal select_function's, bitwise).
 SelectFunction scalar_select_function(int dimension);
+
+/// The candidate filter of a refinement (neighbour_search.hpp, the skin): appends to `out` every
+/// j of [first, last) (store indices) within support of `point` (radius `radius`) now, i.e.
+/// within_support(dx*dx + dy*dy + dz*dz, radius, radii[j]) with dx = point[0] -
+/// coordinates[0][j] (summed in that order), in order; returns how many. `out` needs room for
+/// (last - first) + row_slack entries.
+using FilterFunction = std::size_t (*)(const double* point, double radius,
+                                       const double* const* coordinates, const double* radii,
+                                       const std::uint32_t* first, const std::uint32_t* last,
+                                       std::uint32_t* out);
+
+/// The fastest implementation this CPU runs (AVX-512: 8 candidates per step, their positions and
+/// radii gathered), for dimension 1, 2 or 3.
+FilterFunction filter_function(int dimension);
+/// The scalar implementation (for tests: it must equal filter_function's, bitwise).
+FilterFunction scalar_filter_function(int dimension);
 
 }  // namespace seiche::candidate_scan

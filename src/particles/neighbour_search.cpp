@@ -335,22 +335,23 @@ bool NeighbourSearch::refine(const ParticleStore& store, FieldId radius_field,
 namespace {
 
 /// The candidates [first, last) of a row that are within support of point i now, mapped to
-/// store indices, appended to `out` in order; returns how many.
+/// store indices, appended to `out` in order; returns how many. A row is in increasing index:
+/// the real particles (index < real, the store's own) come first and go through `real_filter`,
+/// then the images.
 template <int D>
 std::size_t filter_row(const double* point, double radius_i, const std::uint32_t* first,
                        const std::uint32_t* last, const double* const* coordinates,
                        const double* radius, std::size_t real, const std::int32_t* slot,
-                       std::uint32_t* out) {
-  std::size_t found = 0;
-  for (const std::uint32_t* k = first; k < last; ++k) {
-    std::uint32_t j = *k;
-    if (j >= real) {
-      // An image: its store index, if it is a ghost now. Slots grow with the image index, so
-      // the row stays in increasing j.
-      const std::int32_t ghost = slot[j - real];
-      if (ghost < 0) continue;
-      j = static_cast<std::uint32_t>(real + ghost);
-    }
+                       candidate_scan::FilterFunction real_filter, std::uint32_t* out) {
+  const std::uint32_t* images =
+      std::partition_point(first, last, [real](std::uint32_t j) { return j < real; });
+  std::size_t found = real_filter(point, radius_i, coordinates, radius, first, images, out);
+  for (const std::uint32_t* k = images; k < last; ++k) {
+    // An image: its store index, if it is a ghost now. Slots grow with the image index, so
+    // the row stays in increasing j.
+    const std::int32_t ghost = slot[*k - real];
+    if (ghost < 0) continue;
+    const auto j = static_cast<std::uint32_t>(real + ghost);
     const double squared = squared_distance_to<D>(point, coordinates, j);
     out[found] = j;
     found += within_support(squared, radius_i, radius[j]) ? 1 : 0;
@@ -374,6 +375,7 @@ void NeighbourSearch::filter_candidates(const ParticleStore& store, const double
   const std::uint64_t* offsets = candidates_.offsets.data();
   const std::uint32_t* candidates = candidates_.neighbours.data();
   const int d = dimension_;
+  const candidate_scan::FilterFunction real_filter = candidate_scan::filter_function(d);
 #pragma omp parallel num_threads(threads)
   {
     const int team = omp_get_num_threads(), me = omp_get_thread_num();
@@ -381,12 +383,12 @@ void NeighbourSearch::filter_candidates(const ParticleStore& store, const double
     std::vector<std::uint32_t>& buffer = me == 0 ? list_.neighbours : thread_rows_[me];
     std::size_t filled = 0;
     for (std::size_t i = begin; i < end; ++i) {
-      ensure_room(buffer, filled + (offsets[i + 1] - offsets[i]));
+      ensure_room(buffer, filled + (offsets[i + 1] - offsets[i]) + candidate_scan::row_slack);
       const double point[3] = {coordinates[0][i], d >= 2 ? coordinates[1][i] : 0.0,
                                d == 3 ? coordinates[2][i] : 0.0};
       const std::size_t found =
           filter(point, radius[i], candidates + offsets[i], candidates + offsets[i + 1],
-                 coordinates, radius, real, images.slot, buffer.data() + filled);
+                 coordinates, radius, real, images.slot, real_filter, buffer.data() + filled);
       list_.offsets[i + 1] = found;
       filled += found;
     }

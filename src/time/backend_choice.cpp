@@ -32,6 +32,10 @@ std::string native_line(const NativeBackendReport& report) {
                      report.library;
   line += report.from_cache ? " (from the cache)"
                             : " (compiled in " + seconds_text(report.compile_seconds) + ")";
+  if (report.hoisted_values > 0)
+    line += "; " + std::to_string(report.hoisted_values) +
+            (report.hoisted_values == 1 ? " value" : " values") +
+            " of the neighbour alone computed once per particle";
   if (report.bytecode_stages + report.bytecode_pointwise_stages > 0)
     line += "; " + on_bytecode + " (they call a data function)";
   return line;

@@ -110,13 +110,22 @@ struct SkinRun {
   }
 };
 
+/// Every field of the real particles; of the ghosts, what the executor keeps current there: the
+/// positions and radii (the search reads them) and the fields a pair stage reads at j (f). A
+/// ghost's other fields are left as they are when the skin path moves the ghosts (the next pair
+/// stage that reads one at j refreshes it first).
 void expect_same(const SkinRun& skin, const SkinRun& plain) {
   ASSERT_EQ(skin.store.size(), plain.store.size()) << "ghost count";
-  for (FieldId f = 0; f < skin.store.field_count(); ++f)
+  for (FieldId f = 0; f < skin.store.field_count(); ++f) {
+    const bool kept_at_ghosts = f == skin.executor.store_field(kX) ||
+                                f == skin.executor.store_field(kF) ||
+                                f == skin.executor.store_field(kRadius);
+    const std::size_t count = kept_at_ghosts ? skin.store.size() : skin.store.real_count();
     for (int c = 0; c < skin.store.component_count(f); ++c)
       ASSERT_EQ(0, std::memcmp(skin.store.component(f, c), plain.store.component(f, c),
-                               skin.store.size() * sizeof(double)))
+                               count * sizeof(double)))
           << skin.store.field_name(f) << "[" << c << "]";
+  }
   ASSERT_EQ(skin.executor.neighbours().offsets, plain.executor.neighbours().offsets);
   ASSERT_EQ(skin.executor.neighbours().neighbours, plain.executor.neighbours().neighbours);
 }

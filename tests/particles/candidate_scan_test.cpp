@@ -3,7 +3,8 @@
 // independent loop selects with the pair rule dx*dx + dy*dy (+ dz*dz) < max(R_i + s, R_j + s)^2,
 // on points placed exactly on the boundary, with NaN coordinates, variable radii, a skin, and
 // every run length around the vector width (the masked tail); and its "ordered" answer must be
-// that of std::is_sorted over the candidates' indices.
+// that of std::is_sorted over the candidates' indices. The candidate filter of a refinement
+// likewise: the CPU's implementation selects exactly what within_support selects.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -131,6 +132,41 @@ TEST(CandidateScan, RunTimeChoiceEqualsTheScalarLoopOnRandomClouds) {
       EXPECT_EQ(a, b);
       EXPECT_TRUE(ordered_a && ordered_b);
       EXPECT_EQ(previous_a, previous_b);
+    }
+  }
+}
+
+TEST(CandidateScan, FilterSelectsExactlyWithinSupportOnBoundaryNanAndEveryTailLength) {
+  const double centre[3] = {0.0, 0.0, 0.0};
+  for (int dimension = 1; dimension <= 3; ++dimension) {
+    const auto filter = candidate_scan::filter_function(dimension);
+    const auto scalar = candidate_scan::scalar_filter_function(dimension);
+    for (std::size_t count = 0; count <= 40; ++count) {
+      for (double radius : {2.0, 1.5}) {
+        // The points of a run, read through a row of indices that skips and mixes them.
+        const CandidateRun run =
+            make_run(dimension, 2 * count + 1, static_cast<unsigned>(count * 5 + dimension), false);
+        std::vector<std::uint32_t> row;
+        for (std::size_t k = 0; k < count; ++k)
+          row.push_back(static_cast<std::uint32_t>(k % 3 == 0 ? 2 * k + 1 : 2 * k));
+        std::vector<std::uint32_t> expected;
+        for (std::uint32_t j : row) {
+          double squared = 0.0;
+          for (int a = 0; a < dimension; ++a) {
+            const double d = centre[a] - run.coordinates[a][j];
+            squared += d * d;
+          }
+          if (within_support(squared, radius, run.radii[j])) expected.push_back(j);
+        }
+        const double* coordinates[3] = {run.coordinates[0].data(), run.coordinates[1].data(),
+                                        run.coordinates[2].data()};
+        for (const auto implementation : {filter, scalar}) {
+          std::vector<std::uint32_t> out(count + candidate_scan::row_slack);
+          out.resize(implementation(centre, radius, coordinates, run.radii.data(), row.data(),
+                                    row.data() + row.size(), out.data()));
+          EXPECT_EQ(out, expected) << "dimension " << dimension << ", " << count << " points";
+        }
+      }
     }
   }
 }

@@ -202,9 +202,17 @@ class SkinFixture {
   }
   bool follow() { return walls_.follow(store(), radius()); }
   /// GhostBoundary::follow then NeighbourSearch::refine; true when both succeed.
-  bool refine() {
-    if (!walls_.follow(store(), radius())) return false;
+  bool refine(GhostBoundary::Fill fill = GhostBoundary::Fill::EveryField) {
+    if (!walls_.follow(store(), radius(), 0.0, fill)) return false;
     return search_.refine(store(), radius(), walls_.candidate_points());
+  }
+  /// What the executor does before a pair stage: the ghosts' fields other than positions and
+  /// radii refreshed from their sources.
+  void refresh_all_but_position_and_radius() {
+    std::vector<FieldId> fields;
+    for (FieldId f = 0; f < store().field_count(); ++f)
+      if (f != store().position() && f != radius()) fields.push_back(f);
+    walls_.refresh(store(), fields);
   }
   void perturb(double step_in_skins, double shrink, double grow, bool confine = true) {
     const double skin = search_.skin_width(store(), radius());
@@ -261,6 +269,21 @@ TEST_P(NeighbourSkinCases, RefinedListsAndGhostsEqualAFreshBuildWithinTheSkin) {
   for (int step = 0; step < 5; ++step) {
     run.perturb(0.02, 0.002, 0.002, !wraps);
     ASSERT_TRUE(run.refine()) << "step " << step;
+    run.expect_equals_fresh_build();
+  }
+}
+
+TEST_P(NeighbourSkinCases, FollowFillingPositionsAndRadiiThenTheOtherFieldsEqualsAFreshBuild) {
+  // The executor's path: follow fills the ghosts' positions and radii (all the search reads),
+  // the pair stages refresh the rest. Positions and radii come from follow alone here.
+  SkinFixture run(GetParam());
+  run.build();
+  const bool wraps = GetParam().walls == Walls::Periodic ||
+                     GetParam().walls == Walls::PeriodicAndMirror;
+  for (int step = 0; step < 3; ++step) {
+    run.perturb(0.02, 0.002, 0.002, !wraps);
+    ASSERT_TRUE(run.refine(GhostBoundary::Fill::PositionAndRadius)) << "step " << step;
+    run.refresh_all_but_position_and_radius();
     run.expect_equals_fresh_build();
   }
 }

@@ -167,6 +167,12 @@ TEST(NativeBackendBitwise, EveryFunctionOfTheLanguageIn3dWithARadiusPerPair) {
   const FinishedRun bytecode = run_every_opcode_case(time::BackendRequest::Bytecode);
   const FinishedRun native = run_every_opcode_case(time::BackendRequest::Native);
   expect_same_run(bytecode, native, 40, 7);
+  // The functions of f_j alone are computed once per particle (the hoist), not once per pair.
+  const std::string log = read_text_file(
+      scratch_output_folder(std::string("native_every_opcode_") +
+                            time::kBackendNames[static_cast<int>(time::BackendRequest::Native)]) +
+      "/run.log");
+  EXPECT_NE(log.find("of the neighbour alone computed once per particle"), std::string::npos);
   // The fields moved: the comparison is not of two untouched starts.
   ASSERT_TRUE(native.simulation);
   const FieldId g = native.simulation->field("g");

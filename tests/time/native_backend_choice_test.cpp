@@ -56,6 +56,10 @@ TEST(NativeBackendChoice, AutoCompilesALongRunThenLoadsItFromTheCache) {
   EXPECT_EQ(first.rfind("backend: native, 5 pair and 10 pointwise stages in " + folder + "/", 0), 0u)
       << first;
   EXPECT_NE(first.find("(compiled in "), std::string::npos) << first;
+  // The image terms of the depth and the slopes, tau . offset / (g b) at j, once per particle.
+  EXPECT_NE(first.find("; 2 values of the neighbour alone computed once per particle"),
+            std::string::npos)
+      << first;
   const std::string second =
       backend_line_of("backend_auto_long", kFlagship, time::BackendRequest::Auto);
   EXPECT_NE(second.find("(from the cache)"), std::string::npos) << second;

@@ -82,11 +82,16 @@ class GhostBoundary : public PairFilter {
   /// With `margin` > 0 also keeps the candidate images of Rmax + margin (file comment).
   void rebuild(ParticleStore& store, FieldId radius_field, double uniform_radius = 0.0,
                double margin = 0.0);
+  /// What follow() fills in the ghosts: every field, or only the positions and the radius field
+  /// (what the neighbour search reads), the other fields then left to the caller's refresh()
+  /// (the executor refreshes what each pair stage reads at j, just before it runs).
+  enum class Fill { EveryField, PositionAndRadius };
   /// Moves the candidates to the current images of their sources and makes the ghosts what
-  /// rebuild(store, radius_field, uniform_radius) would make now (file comment). Returns false,
-  /// the ghosts then unspecified, when one of those images is not a candidate or the number of
-  /// real particles changed since the rebuild.
-  bool follow(ParticleStore& store, FieldId radius_field, double uniform_radius = 0.0);
+  /// rebuild(store, radius_field, uniform_radius) would make now (file comment), with the fields
+  /// `fill` names. Returns false, the ghosts then unspecified, when one of those images is not a
+  /// candidate or the number of real particles changed since the rebuild.
+  bool follow(ParticleStore& store, FieldId radius_field, double uniform_radius = 0.0,
+              Fill fill = Fill::EveryField);
   /// The candidates as points for NeighbourSearch::build_candidates / refine: current
   /// positions, sources, and each one's ghost index (or -1). Valid until the next rebuild or
   /// follow.
@@ -168,9 +173,9 @@ class GhostBoundary : public PairFilter {
   bool walk(const ParticleStore& store, double largest_radius, double margin, bool create);
   /// The state and steps of one walk (ghost_walk.cpp).
   class Walk;
-  /// Ghosts from the marked candidates: images_, the store's ghost range, ids, every field;
-  /// and the candidates' current positions.
-  void place_ghosts(ParticleStore& store);
+  /// Ghosts from the marked candidates: images_, the store's ghost range, ids, the fields
+  /// `fill` names (of radius field `radius_field`); and the candidates' current positions.
+  void place_ghosts(ParticleStore& store, Fill fill, FieldId radius_field);
   /// The image after a reflection of `before` (its map `image` already composed): marks it
   /// reflected and keeps the periodic translation of the unreflected chain.
   static Image reflected_image(Image image, const Image& before);
