@@ -11,8 +11,9 @@
 
 namespace seiche {
 namespace {
-/// Real particles from which a ring's closest points are found with every thread.
-constexpr std::ptrdiff_t kParallelWalk = 8192;
+/// Real particles from which a ring's closest points are found with every thread (the flagship's
+/// 4408 particles: its refinements and builds are 3-8 % faster on two threads than on one).
+constexpr std::ptrdiff_t kParallelWalk = 2048;
 }  // namespace
 
 /// The state of one walk: the points it acts on and the cursor over the candidates. The points
