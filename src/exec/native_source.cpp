@@ -7,6 +7,8 @@
 /// the others are written inline); a value read in a later segment than its own, a called
 /// kernel's distance and per-pair radius, and every stored value are also written to an array of
 /// the chunk's lanes (A<k>), which the later code reads.
+/// Values of the neighbour alone that are worth it are computed once per particle by a second
+/// function, <name>_hoist, and read at j ("values of j alone" below).
 #include "native_source.hpp"
 
 #include "native_operations.hpp"

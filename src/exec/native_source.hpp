@@ -12,6 +12,9 @@
 /// (SEICHE_KERNEL_SHAPE, kernel_definition.hpp), with the batch loop's operations; a kernel
 /// registered without one is called through its batch function, which cuts the loop there: a
 /// value that crosses a cut is kept in an array of the chunk's lanes.
+/// A costly value of the neighbour j alone is computed once per particle before the pass (the
+/// hoist) and read from its array, instead of once per pair: the same operations on the same
+/// operands, so the same bits.
 ///
 /// The generated function's signature (NativePairFunction):
 ///   void f(const double* const* field,     // the arrays NativeBindings::fields names

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// \brief What every pair-stage runner shares (the bytecode's block loops in pair_stage.cpp, the
-/// native backend's generated functions in native_pair_stage.cpp): where the sums go, and the
+/// native backend's generated functions in native_stages.cpp): where the sums go, and the
 /// parallel loop over chunks of particles.
 #include <omp.h>
 

@@ -49,16 +49,7 @@ std::size_t filter_scalar(const double* point, double radius, const double* cons
   std::size_t found = 0;
   for (const std::uint32_t* k = first; k < last; ++k) {
     const std::uint32_t j = *k;
-    const double dx = point[0] - coordinates[0][j];
-    double squared = dx * dx;
-    if constexpr (D >= 2) {
-      const double dy = point[1] - coordinates[1][j];
-      squared += dy * dy;
-    }
-    if constexpr (D == 3) {
-      const double dz = point[2] - coordinates[2][j];
-      squared += dz * dz;
-    }
+    const double squared = squared_distance_to<D>(point, coordinates, j);
     const double reach = radius > radii[j] ? radius : radii[j];  // within_support
     out[found] = j;
     found += squared < reach * reach ? 1 : 0;

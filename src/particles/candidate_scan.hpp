@@ -17,6 +17,25 @@
 
 namespace seiche::candidate_scan {
 
+/// The squared distance of `point` to point k of `coordinates`, summed axis by axis in this
+/// order: the operations of the selection and the filter, so the list build and the candidate
+/// filter round alike (their files are compiled with -ffp-contract=off).
+template <int D, typename Coordinates>
+inline double squared_distance_to(const double* point, const Coordinates& coordinates,
+                                  std::size_t k) {
+  const double dx = point[0] - coordinates[0][k];
+  double squared = dx * dx;
+  if constexpr (D >= 2) {
+    const double dy = point[1] - coordinates[1][k];
+    squared += dy * dy;
+  }
+  if constexpr (D == 3) {
+    const double dz = point[2] - coordinates[2][k];
+    squared += dz * dz;
+  }
+  return squared;
+}
+
 /// Points in cell order: coordinates[a][k], radii[k], and index[k] (the store index of point k).
 struct SortedPoints {
   const double* coordinates[3] = {nullptr, nullptr, nullptr};

@@ -87,24 +87,6 @@ double largest(const double* values, std::size_t count) {
   return result;
 }
 
-/// The squared distance of `point` to point k of `coordinates`, summed axis by axis in this
-/// order: the same operations as candidate_scan's selection, so the list build and the candidate
-/// filter round alike (both files are compiled with -ffp-contract=off).
-template <int D, typename Coordinates>
-inline double squared_distance_to(const double* point, const Coordinates& coordinates,
-                                  std::size_t k) {
-  const double dx = point[0] - coordinates[0][k];
-  double squared = dx * dx;
-  if constexpr (D >= 2) {
-    const double dy = point[1] - coordinates[1][k];
-    squared += dy * dy;
-  }
-  if constexpr (D == 3) {
-    const double dz = point[2] - coordinates[2][k];
-    squared += dz * dz;
-  }
-  return squared;
-}
 
 /// The runs of points (contiguous in cell order) a particle in `cell` scans: the 3^(d-1) rows of
 /// three adjacent cells around it (cells along axis 0 are contiguous), clipped to the grid.
@@ -352,7 +334,7 @@ std::size_t filter_row(const double* point, double radius_i, const std::uint32_t
     const std::int32_t ghost = slot[*k - real];
     if (ghost < 0) continue;
     const auto j = static_cast<std::uint32_t>(real + ghost);
-    const double squared = squared_distance_to<D>(point, coordinates, j);
+    const double squared = candidate_scan::squared_distance_to<D>(point, coordinates, j);
     out[found] = j;
     found += within_support(squared, radius_i, radius[j]) ? 1 : 0;
   }
