@@ -87,7 +87,6 @@ double largest(const double* values, std::size_t count) {
   return result;
 }
 
-
 /// The runs of points (contiguous in cell order) a particle in `cell` scans: the 3^(d-1) rows of
 /// three adjacent cells around it (cells along axis 0 are contiguous), clipped to the grid.
 struct CandidateRuns {
