@@ -1,11 +1,14 @@
 #pragma once
 /// \file
 /// \brief What the native backend's code writers share (native_source.cpp for pair stages,
-/// native_pointwise_source.cpp for pointwise ones): the C++ text of an opcode.
+/// native_pointwise_source.cpp for pointwise ones): the C++ text of an opcode, the functions'
+/// first lines.
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "native_source.hpp"
+#include "prepared_code.hpp"
 #include "seiche/expr/plan.hpp"
 
 namespace seiche::exec {
@@ -17,5 +20,9 @@ std::string numbered(const char* prefix, std::size_t number);
 /// of arithmetic.cpp (S:: names seiche::plan::scalar); nullopt for loads, kernel ops and data
 /// calls.
 std::optional<std::string> operation_text(plan::OpCode op, const std::vector<std::string>& operands);
+
+/// A generated function's first lines: f<k> = field[k] for every binding, then u<reg> =
+/// uniform[reg] for the prepared code's constants and scalar loads.
+std::string binding_prologue(const NativeBindings& bindings, const PreparedCode& prepared);
 
 }  // namespace seiche::exec

@@ -29,12 +29,7 @@ class PointwiseSourceWriter {
     out << "extern \"C\" void " << function_name
         << "(const double* const* field, const double* uniform, const std::uint64_t* ids,\n"
            "    double* const* stores, std::size_t begin, std::size_t end) {\n";
-    for (std::size_t s = 0; s < bindings_.fields.size(); ++s)
-      out << "  const double* const f" << s << " = field[" << s << "];\n";
-    for (const auto& [reg, value] : prepared_.constants)
-      out << "  const double u" << reg << " = uniform[" << reg << "];\n";
-    for (const auto& [reg, slot] : prepared_.scalar_loads)
-      out << "  const double u" << reg << " = uniform[" << reg << "];\n";
+    out << binding_prologue(bindings_, prepared_);
     out << "#pragma omp simd\n  for (std::size_t i = begin; i < end; ++i) {\n" << body.str();
     for (std::size_t s = 0; s < prepared_.store_registers.size(); ++s)
       out << "    stores[" << s << "][i] = " << name_[prepared_.store_registers[s]] << ";\n";

@@ -83,6 +83,18 @@ std::optional<std::string> operation_text(plan::OpCode op, const std::vector<std
   }
 }
 
+std::string binding_prologue(const NativeBindings& bindings, const PreparedCode& prepared) {
+  std::string text;
+  for (std::size_t s = 0; s < bindings.fields.size(); ++s)
+    text += "  const double* const " + numbered("f", s) + " = field[" + std::to_string(s) + "];\n";
+  const auto uniform = [&](std::uint16_t reg) {
+    text += "  const double " + numbered("u", reg) + " = uniform[" + std::to_string(reg) + "];\n";
+  };
+  for (const auto& [reg, value] : prepared.constants) uniform(reg);
+  for (const auto& [reg, slot] : prepared.scalar_loads) uniform(reg);
+  return text;
+}
+
 namespace {
 
 using plan::OpCode;
@@ -137,7 +149,6 @@ class PairSourceWriter {
  private:
   void bind_uniform(std::uint16_t reg) {
     register_value_[reg] = add_value(numbered("u", reg), -1);
-    uniforms_.push_back(reg);
   }
 
   int add_value(std::string name, int segment) {
@@ -256,10 +267,7 @@ class PairSourceWriter {
         << "(const double* const* field, const double* uniform, const std::uint64_t* offsets,\n"
            "    const std::uint32_t* neighbours, const std::uint64_t* ids, double* const* sums,\n"
            "    const void* const* kernels, std::size_t begin, std::size_t end) {\n";
-    for (std::size_t s = 0; s < bindings_.fields.size(); ++s)
-      out << "  const double* const f" << s << " = field[" << s << "];\n";
-    for (std::uint16_t reg : uniforms_)
-      out << "  const double u" << reg << " = uniform[" << reg << "];\n";
+    out << binding_prologue(bindings_, prepared_);
     write_kernel_pointers(out);
     out << "  for (std::size_t i = begin; i < end; ++i) {\n";
     for (int slot : read_at_i_) out << "    const double fi" << slot << " = f" << slot << "[i];\n";
@@ -386,6 +394,18 @@ class PairSourceWriter {
     }
   }
 
+  /// The C++ expression of a load at j or an operation step, each operand as `text_of` gives it
+  /// (the pair loop reads a value of an earlier segment from its array; the hoist, by name).
+  template <class TextOf>
+  std::string expression(const Step& step, const TextOf& text_of) const {
+    const plan::Instruction& in = prepared_.block_code[step.code_index];
+    if (in.op == OpCode::LoadFieldJ)
+      return numbered("f", static_cast<std::size_t>(load_slot(in))) + "[j]";
+    std::vector<std::string> texts;
+    for (const Operand& used : step.operands) texts.push_back(text_of(used));
+    return *operation_text(in.op, texts);
+  }
+
   /// One instruction in its segment's loop; true when it reads a field at j. A value of j alone
   /// that is hoisted is read from its array; one needed only by hoisted values is not written.
   bool write_step(const Step& step, std::ostringstream& body) {
@@ -418,18 +438,12 @@ class PairSourceWriter {
     } else if (is_kernel_op(step)) {
       write_inlined_kernel(step, body);
       reads_j = reads_j || step.operands[0].value < 0 || step.operands[1].value < 0;
-    } else if (in.op == OpCode::LoadFieldJ) {
-      body << "        const double " << values_[step.outputs[0]].name << " = f"
-           << field_slot(in.field, in.component) << "[j];\n";
-      reads_j = true;
     } else {
-      std::vector<std::string> texts;
-      for (const Operand& used : step.operands) {
-        texts.push_back(read(used, step.segment));
-        reads_j = reads_j || used.value < 0;
-      }
       body << "        const double " << values_[step.outputs[0]].name << " = "
-           << *operation_text(in.op, texts) << ";\n";
+           << expression(step, [&](const Operand& used) { return read(used, step.segment); })
+           << ";\n";
+      reads_j = in.op == OpCode::LoadFieldJ;
+      for (const Operand& used : step.operands) reads_j = reads_j || used.value < 0;
     }
     for (int value : step.outputs)
       if (values_[value].array && !is_kernel_output(value))
@@ -547,25 +561,15 @@ class PairSourceWriter {
     out << "extern \"C\" void " << function_name
         << "_hoist(const double* const* field, const double* uniform, const std::uint64_t*,\n"
            "    double* const* stores, std::size_t begin, std::size_t end) {\n";
-    for (std::size_t s = 0; s < bindings_.fields.size(); ++s)
-      if (bindings_.fields[s].first != kHoistedField)
-        out << "  const double* const f" << s << " = field[" << s << "];\n";
-    for (std::uint16_t reg : uniforms_)
-      out << "  const double u" << reg << " = uniform[" << reg << "];\n";
+    out << binding_prologue(bindings_, prepared_);
     out << "#pragma omp simd\n  for (std::size_t j = begin; j < end; ++j) {\n";
     for (std::size_t s = 0; s < steps_.size(); ++s) {
       if (!hoist_live_[s]) continue;
-      const plan::Instruction& in = prepared_.block_code[steps_[s].code_index];
-      std::string text;
-      if (in.op == OpCode::LoadFieldJ) {
-        text = numbered("f", static_cast<std::size_t>(load_slot(in))) + "[j]";
-      } else {
-        std::vector<std::string> texts;
-        for (const Operand& used : steps_[s].operands)
-          texts.push_back(used.value < 0 ? used.text : values_[used.value].name);
-        text = *operation_text(in.op, texts);
-      }
-      out << "    const double " << values_[steps_[s].outputs[0]].name << " = " << text << ";\n";
+      const auto plain = [&](const Operand& used) {
+        return used.value < 0 ? used.text : values_[used.value].name;
+      };
+      out << "    const double " << values_[steps_[s].outputs[0]].name << " = "
+          << expression(steps_[s], plain) << ";\n";
     }
     for (std::size_t m = 0; m < hoisted_.size(); ++m)
       out << "    stores[" << m << "][j] = " << values_[hoisted_[m]].name << ";\n";
@@ -588,7 +592,6 @@ class PairSourceWriter {
   std::vector<int> register_value_;  ///< per prepared register: the value it holds now
   std::vector<Value> values_;
   std::vector<Step> steps_;
-  std::vector<std::uint16_t> uniforms_;
   std::vector<int> stored_;  ///< the value of each store
   std::map<std::pair<int, int>, int> slots_;
   std::set<int> read_at_i_;

@@ -183,12 +183,12 @@ void GhostBoundary::place_ghosts(ParticleStore& store, Fill fill, FieldId radius
   store.resize_ghosts(images_.size());
   std::uint64_t* ids = store.mutable_ids();
   for (std::size_t g = 0; g < images_.size(); ++g) ids[real + g] = ids[images_[g].source];
-  std::vector<FieldId> fields{store.position()};
+  std::vector<FieldId> fields;
   if (fill == Fill::EveryField) {
-    fields.resize(store.field_count());
-    for (FieldId f = 0; f < store.field_count(); ++f) fields[f] = f;
-  } else if (radius_field >= 0 && radius_field != store.position()) {
-    fields.push_back(radius_field);
+    for (FieldId f = 0; f < store.field_count(); ++f) fields.push_back(f);
+  } else {
+    fields.push_back(store.position());
+    if (radius_field >= 0 && radius_field != store.position()) fields.push_back(radius_field);
   }
   refresh(store, fields);
 

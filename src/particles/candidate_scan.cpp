@@ -161,36 +161,46 @@ bool cpu_has_avx512() {
 
 }  // namespace
 
+namespace {
+
+/// The instance of dimension 1, 2 or 3.
+template <typename Function>
+Function by_dimension(int dimension, Function one, Function two, Function three) {
+  return dimension == 1 ? one : dimension == 2 ? two : three;
+}
+
+/// Whether this CPU runs the AVX-512 loops (asked once).
+bool use_avx512() {
+#ifdef SEICHE_HAVE_AVX512_SCAN
+  static const bool avx512 = cpu_has_avx512();
+  return avx512;
+#else
+  return false;
+#endif
+}
+
+}  // namespace
+
 SelectFunction scalar_select_function(int dimension) {
-  return dimension == 1   ? &select_scalar<1>
-         : dimension == 2 ? &select_scalar<2>
-                          : &select_scalar<3>;
+  return by_dimension(dimension, &select_scalar<1>, &select_scalar<2>, &select_scalar<3>);
 }
 
 SelectFunction select_function(int dimension) {
 #ifdef SEICHE_HAVE_AVX512_SCAN
-  static const bool avx512 = cpu_has_avx512();
-  if (avx512)
-    return dimension == 1   ? &select_avx512<1>
-           : dimension == 2 ? &select_avx512<2>
-                            : &select_avx512<3>;
+  if (use_avx512())
+    return by_dimension(dimension, &select_avx512<1>, &select_avx512<2>, &select_avx512<3>);
 #endif
   return scalar_select_function(dimension);
 }
 
 FilterFunction scalar_filter_function(int dimension) {
-  return dimension == 1   ? &filter_scalar<1>
-         : dimension == 2 ? &filter_scalar<2>
-                          : &filter_scalar<3>;
+  return by_dimension(dimension, &filter_scalar<1>, &filter_scalar<2>, &filter_scalar<3>);
 }
 
 FilterFunction filter_function(int dimension) {
 #ifdef SEICHE_HAVE_AVX512_SCAN
-  static const bool avx512 = cpu_has_avx512();
-  if (avx512)
-    return dimension == 1   ? &filter_avx512<1>
-           : dimension == 2 ? &filter_avx512<2>
-                            : &filter_avx512<3>;
+  if (use_avx512())
+    return by_dimension(dimension, &filter_avx512<1>, &filter_avx512<2>, &filter_avx512<3>);
 #endif
   return scalar_filter_function(dimension);
 }
