@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "chunk_queues.hpp"
 #include "prepared_code.hpp"
 #include "seiche/exec/executor.hpp"
 #include "stage_runners.hpp"
@@ -34,20 +35,24 @@ PairTargets pair_targets(const plan::Stage& stage, const PreparedCode& prepared,
 std::size_t balanced_start(const std::vector<std::uint64_t>& offsets, std::size_t set_begin,
                            std::size_t set_end, int part, int parts);
 
-/// Chunks of a pair pass per thread with more than one thread (taken dynamically).
+/// Chunks of a pair pass per thread with more than one thread (chunk_queues.hpp).
 constexpr int kPairChunksPerThread = 16;
 
 /// Runs a pair stage chunk by chunk: `make_runner()` is called once per thread and returns a
 /// callable `runner(begin, end, sums)` that writes every store s of the particles [begin, end)
-/// into sums[s][i]. Chunks of about equal pair counts are taken by whichever thread is free: a
-/// thread that the system deschedules does not hold the others up at the barrier. A particle's sum
-/// is made within one chunk, in list order, so the rounding is the same for any chunking and
-/// thread count. Then the fresh arrays are copied into their fields.
+/// into sums[s][i]. Chunks hold about equal pair counts. Each thread takes its own block of
+/// consecutive chunks first, the same particles in every pass, and then helps with the others'
+/// (ChunkQueues): the fields stay in the cache of the core that uses them, and a thread that
+/// the system deschedules does not hold the others up at the barrier. A particle's sum is made
+/// within one chunk, in list order, so the rounding is the same for any chunking and thread
+/// count. Then the fresh arrays are copied into their fields.
 template <class MakeRunner>
 void run_pair_chunks(const PairTargets& targets, StageContext& context,
                      std::vector<std::vector<double>>& results, const MakeRunner& make_runner) {
   const std::size_t store_count = targets.field.size();
   const std::vector<std::uint64_t>& offsets = targets.list->offsets;
+  const int chunks = context.threads <= 1 ? 1 : kPairChunksPerThread * context.threads;
+  ChunkQueues queues(chunks, std::max(context.threads, 1));
 #pragma omp parallel num_threads(context.threads)
   {
     const int part = omp_get_thread_num(), parts = omp_get_num_threads();
@@ -55,16 +60,15 @@ void run_pair_chunks(const PairTargets& targets, StageContext& context,
     for (std::size_t s = 0; s < store_count; ++s)  // indexed by particle
       sums[s] = targets.fresh[s] ? results[s].data() - targets.set_begin : targets.field[s];
     auto runner = make_runner();
-    const int chunks = parts == 1 ? 1 : kPairChunksPerThread * parts;
-#pragma omp for schedule(dynamic, 1)
-    for (int chunk = 0; chunk < chunks; ++chunk) {
+    for (int chunk = queues.next(part); chunk >= 0; chunk = queues.next(part)) {
       const std::size_t begin =
           balanced_start(offsets, targets.set_begin, targets.set_end, chunk, chunks);
       const std::size_t end =
           balanced_start(offsets, targets.set_begin, targets.set_end, chunk + 1, chunks);
       if (end > begin) runner(begin, end, sums.data());
     }
-    // (the implicit barrier of `omp for`) Every sum is final: copy each thread's slice back.
+#pragma omp barrier
+    // Every sum is final: copy each thread's slice back.
     std::size_t copy_begin = 0, copy_end = 0;
     slice(targets.set_begin, targets.set_end, part, parts, copy_begin, copy_end);
     for (std::size_t s = 0; s < store_count; ++s)

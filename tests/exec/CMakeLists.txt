@@ -2,6 +2,7 @@ seiche_add_test(test_exec
   SOURCES
     backend_opcodes_test.cpp
     backend_pair_test.cpp
+    chunk_queues_test.cpp
     pair_distance_test.cpp
     executor_threads_test.cpp
     executor_test.cpp
