@@ -188,16 +188,22 @@
          b_ij = (b_i + b_j)/2). The ordering term and the viscosity are both a scalar of the pair
          times gradW_ij, so they are one sum; their constant factors are gathered (V_j / b_ij c_ij h_ij
          = 0.25 V_j (c_i + c_j)(R_i + R_j) / (b_i + b_j)) so that a pair does the fewest
-         operations. -->
+         operations. The repulsion is zero beyond core sqrt(0.5 (A_i + A_j)), where all but a few
+         pairs in a hundred are: its guard r_ij^2 < 1.01 core^2 0.5 (A_i + A_j), 1 % wider,
+         gives those pairs the zero vector, and the native backend computes the term only on the
+         pairs the guard admits (the sums are bitwise those without the guard; docs/cli.md,
+         "Backends"). -->
     <group name="momentum">
       <equation field="v"><![CDATA[
         (v + dt*(
             -g*grad_eta
-            + repulsion*g*sum(V_j*(b_i + b_j)/((V_i + V_j)*sqrt(0.5*(A_i + A_j)))
-                              *max(1 - norm(r_ij)/(image0_i > 0 && own_image_ij
-                                                   ? min(image0_i, core*sqrt(0.5*(A_i + A_j)))
-                                                   : core*sqrt(0.5*(A_i + A_j))), 0)^2
-                              /(norm(r_ij) + 1e-9)*r_ij)
+            + repulsion*g*sum(dot(r_ij, r_ij) < 0.505*core^2*(A_i + A_j)
+                              ? V_j*(b_i + b_j)/((V_i + V_j)*sqrt(0.5*(A_i + A_j)))
+                                *max(1 - norm(r_ij)/(image0_i > 0 && own_image_ij
+                                                     ? min(image0_i, core*sqrt(0.5*(A_i + A_j)))
+                                                     : core*sqrt(0.5*(A_i + A_j))), 0)^2
+                                /(norm(r_ij) + 1e-9)*r_ij
+                              : vec(0, 0))
             + vec(tau_x, tau_y)/b
             + sum((-beta*g*A_j*(b_i*(S_i - 1) + b_j^2/b_i*(S_j - 1))
                    + 0.25*dissipation*alpha*V_j*(wave_speed_i + wave_speed_j)*(R_i + R_j)/(b_i + b_j)

@@ -115,6 +115,7 @@ std::unique_ptr<Backend> make_native_backend(const plan::Plan& plan, NativeBacke
     }
     if (stage->kind == plan::Stage::Kind::Pair) {
       native.pair = reinterpret_cast<exec::NativePairFunction>(function);
+      report.guarded_summands += native.bindings.guarded;
       if (native.bindings.hoisted > 0) {
         void* hoist = build.library->symbol(native.function_name + "_hoist");
         if (hoist == nullptr) {

@@ -53,6 +53,8 @@ struct NativeBindings {
   /// A pair stage's values of j alone computed once per particle by <name>_hoist (a
   /// NativePointwiseFunction writing array m to stores[m][j]) over the whole store.
   int hoisted = 0;
+  /// Stored values `c ? a : b` computed as b in every lane and as the select only where c holds.
+  int guarded = 0;
   struct KernelCall {
     KernelId kernel = KernelId::WendlandC2;
     bool gradient = false;   ///< KernelGradientFactor, else KernelValue

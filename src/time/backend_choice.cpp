@@ -36,6 +36,10 @@ std::string native_line(const NativeBackendReport& report) {
     line += "; " + std::to_string(report.hoisted_values) +
             (report.hoisted_values == 1 ? " value" : " values") +
             " of the neighbour alone computed once per particle";
+  if (report.guarded_summands > 0)
+    line += "; " + std::to_string(report.guarded_summands) +
+            (report.guarded_summands == 1 ? " summand computed only where its guard holds"
+                                          : " summands computed only where their guard holds");
   if (report.bytecode_stages + report.bytecode_pointwise_stages > 0)
     line += "; " + on_bytecode + " (they call a data function)";
   return line;

@@ -107,7 +107,7 @@ const char* const kEveryOpcodeCase = R"(<?xml version="1.0"?>
   <sph kernel="cubic_spline" radius="R" volume="V"/>
   <fields>
     <field name="f"/> <field name="g"/> <field name="h"/> <field name="V"/> <field name="R"/>
-    <field name="q" type="vector"/>
+    <field name="q" type="vector"/> <field name="w"/> <field name="p" type="vector"/>
   </fields>
   <particles name="block" spacing="dx">
     <box lower="0, 0, 0" upper="1, 1, 1"/>
@@ -117,6 +117,8 @@ const char* const kEveryOpcodeCase = R"(<?xml version="1.0"?>
     <initial field="g">0</initial>
     <initial field="h">0</initial>
     <initial field="q">vec(0, 0, 0)</initial>
+    <initial field="w">0</initial>
+    <initial field="p">vec(0, 0, 0)</initial>
   </particles>
   <equations>
     <group name="mix">
@@ -134,13 +136,21 @@ const char* const kEveryOpcodeCase = R"(<?xml version="1.0"?>
         + log2(3 + f) + asinh(f) + acosh(2 + f^2) + atanh(0.5*tanh(f)) + asin(0.5*sin(f))
         + acos(0.5*cos(f)) + atan(f) + sinh(0.1*f) + cosh(0.1*f) + tan(0.1*f) + min(f, g)
         + max(f, g) + (f == g) + (f != g) + abs(f - g)^1.5 + (f &lt;= g) + 1e-3*t</equation>
-      <rate field="f">0.01*(g - f) + 0.001*norm(q) + 0.001*h</rate>
+      <!-- Guarded summands: near pairs only; b another pair value; a condition that is NaN at
+           the particle itself (0/0, which selects a); one not worth a guard (a product with
+           one field at j); a vector behind one condition. -->
+      <equation field="w">sum(dot(r_ij, r_ij) &lt; (1.2*dx)^2 ? V_j*sqrt(abs(f_j - f_i))/(norm(r_ij) + 0.1*dx)*W(R_i) : 0)
+        + sum(f_j > f_i ? V_j*exp(f_j)*W(R_i)/(f_i + 3) : V_j*f_j*W(R_i))
+        + sum((f_j - f_i)/(f_j - f_i) ? V_j*W(R_i)/(2 + cos(f_i - f_j)) : 0)
+        + sum(f_j &lt; f_i ? f_j*W(R_i) : 0)</equation>
+      <equation field="p">sum(g_j &lt; g_i ? V_j*f_j/(1 + f_i^2)*gradW(R_i) : vec(0, 0, 0))</equation>
+      <rate field="f">0.01*(g - f) + 0.001*norm(q) + 0.001*h + 0.001*w + 0.001*norm(p)</rate>
     </group>
   </equations>
   <integrator scheme="symplectic_euler" end_time="0.05">
     <time_step>1e-3</time_step>
   </integrator>
-  <output frames="1" fields="f, g, h, q"/>
+  <output frames="1" fields="f, g, h, q, w, p"/>
 </case>
 )";
 
@@ -166,13 +176,18 @@ FinishedRun run_every_opcode_case(time::BackendRequest backend) {
 TEST(NativeBackendBitwise, EveryFunctionOfTheLanguageIn3dWithARadiusPerPair) {
   const FinishedRun bytecode = run_every_opcode_case(time::BackendRequest::Bytecode);
   const FinishedRun native = run_every_opcode_case(time::BackendRequest::Native);
-  expect_same_run(bytecode, native, 40, 7);
+  expect_same_run(bytecode, native, 40, 11);
   // The functions of f_j alone are computed once per particle (the hoist), not once per pair.
   const std::string log = read_text_file(
       scratch_output_folder(std::string("native_every_opcode_") +
                             time::kBackendNames[static_cast<int>(time::BackendRequest::Native)]) +
       "/run.log");
   EXPECT_NE(log.find("of the neighbour alone computed once per particle"), std::string::npos);
+  // The select of each of w's first three sums is computed only where its condition holds,
+  // not the fourth's, which has too little work of its own. (p's
+  // select is taken apart with its gradient: a select times gradW is not a stored select.)
+  EXPECT_NE(log.find("; 3 summands computed only where their guard holds"), std::string::npos)
+      << log.substr(log.find("backend: "), 400);
   // The fields moved: the comparison is not of two untouched starts.
   ASSERT_TRUE(native.simulation);
   const FieldId g = native.simulation->field("g");

@@ -60,6 +60,9 @@ TEST(NativeBackendChoice, AutoCompilesALongRunThenLoadsItFromTheCache) {
   EXPECT_NE(first.find("; 2 values of the neighbour alone computed once per particle"),
             std::string::npos)
       << first;
+  // The repulsion's two components, only on the pairs within its range.
+  EXPECT_NE(first.find("; 2 summands computed only where their guard holds"), std::string::npos)
+      << first;
   const std::string second =
       backend_line_of("backend_auto_long", kFlagship, time::BackendRequest::Auto);
   EXPECT_NE(second.find("(from the cache)"), std::string::npos) << second;

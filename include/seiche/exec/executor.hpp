@@ -87,6 +87,7 @@ struct NativeBackendReport {
   int native_pointwise_stages = 0;    ///< pointwise stages that run generated code
   int bytecode_pointwise_stages = 0;  ///< pointwise stages left to the bytecode (data calls)
   int hoisted_values = 0;  ///< values of j alone computed once per particle, not once per pair
+  int guarded_summands = 0;  ///< summands `c ? a : b` whose a is computed only where c holds
   bool from_cache = false;  ///< the library was compiled by an earlier run
   double compile_seconds = 0.0;
   std::string library;  ///< the shared library's path
