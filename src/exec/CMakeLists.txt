@@ -9,6 +9,8 @@ add_library(seiche_exec
   scalar_stage.cpp
   bytecode_backend.cpp
   native_source.cpp
+  native_source_hoist.cpp
+  native_source_guard.cpp
   native_pointwise_source.cpp
   native_compiler.cpp
   native_stages.cpp
