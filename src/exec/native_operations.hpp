@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// \brief What the native backend's code writers share (native_source.cpp for pair stages,
+/// \brief What the native backend's code writers share (native_source.cpp and its companions for pair stages,
 /// native_pointwise_source.cpp for pointwise ones): the C++ text of an opcode, the functions'
 /// first lines.
 #include <optional>
