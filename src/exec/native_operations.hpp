@@ -1,8 +1,8 @@
 #pragma once
 /// \file
-/// \brief What the native backend's code writers share (native_source.cpp and its companions for pair stages,
-/// native_pointwise_source.cpp for pointwise ones): the C++ text of an opcode, the functions'
-/// first lines.
+/// \brief What the native backend's code writers share (native_source.cpp and its companions
+/// for pair stages, native_pointwise_source.cpp for pointwise ones): the C++ text of an opcode,
+/// the functions' first lines.
 #include <optional>
 #include <string>
 #include <vector>
