@@ -65,6 +65,10 @@ void PairSourceWriter::choose_guard(int condition, const std::vector<std::size_t
   for (std::size_t s = 0; s < steps_.size(); ++s)
     if (pair_live_[s] && !cone[s] && std::find(selects.begin(), selects.end(), s) == selects.end())
       others.push_back(s);
+  others.push_back(static_cast<std::size_t>(producer(condition)));  // the lanes are chosen by it
+  for (std::size_t s : selects)  // b, written by the pair loop
+    if (producer(steps_[s].operands[2].value) >= 0)
+      others.push_back(static_cast<std::size_t>(producer(steps_[s].operands[2].value)));
   const std::vector<bool> elsewhere = reached_from(others);
   Guard guard{condition, {}};
   std::set<int> slots;

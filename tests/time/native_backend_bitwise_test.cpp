@@ -139,13 +139,16 @@ const char* const kEveryOpcodeCase = R"(<?xml version="1.0"?>
       <!-- Guarded summands: near pairs only; b another pair value; a condition that is NaN at
            the particle itself (0/0, which selects a); one not worth a guard (a product with
            one field at j); two guards of different conditions that share a root (computed in
-           the pair loop for both); a vector behind one condition. -->
+           the pair loop for both); a condition that its a reads too, and a b that a reads (both
+           computed in the pair loop); a vector behind one condition. -->
       <equation field="w">sum(dot(r_ij, r_ij) &lt; (1.2*dx)^2 ? V_j*sqrt(abs(f_j - f_i))/(norm(r_ij) + 0.1*dx)*W(R_i) : 0)
         + sum(f_j > f_i ? V_j*exp(f_j)*W(R_i)/(f_i + 3) : V_j*f_j*W(R_i))
         + sum((f_j - f_i)/(f_j - f_i) ? V_j*W(R_i)/(2 + cos(f_i - f_j)) : 0)
         + sum(f_j &lt; f_i ? f_j*W(R_i) : 0)
         + sum(f_j > f_i ? sqrt(abs(f_j*f_i))/(1 + f_j^2)*W(R_i) : 0)
-        + sum(f_j &lt; 0.5*f_i ? sqrt(abs(f_j*f_i))*f_j/(2 + f_i)*W(R_i) : 0)</equation>
+        + sum(f_j &lt; 0.5*f_i ? sqrt(abs(f_j*f_i))*f_j/(2 + f_i)*W(R_i) : 0)
+        + sum(f_j > 0.3 ? sqrt(abs(f_j - 0.3))/(1 + f_i)*(f_j > 0.3)*W(R_i) : 0)
+        + sum(f_j > 0.2*f_i ? sqrt(abs(f_j*f_i + 1))/(3 + f_i)*W(R_i) : sqrt(abs(f_j*f_i + 1))*W(R_i))</equation>
       <equation field="p">sum(g_j &lt; g_i ? V_j*f_j/(1 + f_i^2)*gradW(R_i) : vec(0, 0, 0))</equation>
       <rate field="f">0.01*(g - f) + 0.001*norm(q) + 0.001*h + 0.001*w + 0.001*norm(p)</rate>
     </group>
@@ -186,11 +189,11 @@ TEST(NativeBackendBitwise, EveryFunctionOfTheLanguageIn3dWithARadiusPerPair) {
                             time::kBackendNames[static_cast<int>(time::BackendRequest::Native)]) +
       "/run.log");
   EXPECT_NE(log.find("of the neighbour alone computed once per particle"), std::string::npos);
-  // The select of each of w's sums is computed only where its condition holds (the fifth
-  // shares its condition with the second; the fifth and the sixth share a root, which the
+  // The select of each of w's eight sums is computed only where its condition holds (the
+  // fifth shares its condition with the second; the fifth and the sixth share a root, which the
   // pair loop computes for both), but for the fourth's, which has too little work of its own.
   // (p's select is taken apart with its gradient: a select times gradW is not a stored select.)
-  EXPECT_NE(log.find("; 5 summands computed only where their guard holds"), std::string::npos)
+  EXPECT_NE(log.find("; 7 summands computed only where their guard holds"), std::string::npos)
       << log.substr(log.find("backend: "), 400);
   // The fields moved: the comparison is not of two untouched starts.
   ASSERT_TRUE(native.simulation);
