@@ -143,6 +143,10 @@ class PairSourceWriter {
   /// Worth an array: a costly operation, or fields of two or more slots at j (gathers saved).
   bool worth_hoisting(int value) const;
 
+  /// Whether `computed` (steps) hold a costly operation or read fields of two or more slots at j:
+  /// worth computing apart (once per particle, or only on the pairs of a guard).
+  bool worth_moving(const std::vector<std::size_t>& computed) const;
+
   int load_slot(const plan::Instruction& in) const { return slots_.at({in.field, in.component}); }
 
   /// Decides which values of j alone are hoisted (those read by a step that is not, or stored,

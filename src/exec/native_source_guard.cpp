@@ -71,22 +71,16 @@ void PairSourceWriter::choose_guard(int condition, const std::vector<std::size_t
       others.push_back(static_cast<std::size_t>(producer(steps_[s].operands[2].value)));
   const std::vector<bool> elsewhere = reached_from(others);
   Guard guard{condition, {}};
-  std::set<int> slots;
-  bool costly = false;
+  std::vector<std::size_t> computed;  // what the guard saves: its steps but the selects and reads
   for (std::size_t s = 0; s < steps_.size(); ++s) {
     const bool select = std::find(selects.begin(), selects.end(), s) != selects.end();
     if (!select && (!cone[s] || elsewhere[s] || !pair_live_[s])) continue;
     if (select && elsewhere[s]) return;  // another step reads the select itself
     if (!guardable(s)) return;
     guard.steps.push_back(s);
-    if (select || hoisted_slot_.count(steps_[s].outputs[0]) > 0) continue;
-    const plan::Instruction& in = prepared_.block_code[steps_[s].code_index];
-    costly = costly || is_costly(in.op);
-    if (in.op == OpCode::LoadFieldJ) slots.insert(load_slot(in));
-    for (const Operand& used : steps_[s].operands)
-      if (used.value < 0) slots.insert(used.slot);
+    if (!select && hoisted_slot_.count(steps_[s].outputs[0]) == 0) computed.push_back(s);
   }
-  if (!costly && slots.size() < 2) return;
+  if (!worth_moving(computed)) return;
   const int g = static_cast<int>(guards_.size());
   for (std::size_t s : guard.steps) {
     guard_of_[s] = g;

@@ -44,21 +44,29 @@ bool PairSourceWriter::of_j_alone(std::size_t s) const {
 }
 
 bool PairSourceWriter::worth_hoisting(int value) const {
-  std::set<int> slots;
-  bool costly = false;
+  std::vector<std::size_t> computed;  // the steps the value needs
   std::vector<int> pending{producer(value)};
   std::set<int> seen;
   while (!pending.empty()) {
     const int s = pending.back();
     pending.pop_back();
     if (s < 0 || !seen.insert(s).second) continue;
+    computed.push_back(static_cast<std::size_t>(s));
+    for (const Operand& used : steps_[s].operands)
+      if (used.value >= 0) pending.push_back(producer(used.value));
+  }
+  return worth_moving(computed);
+}
+
+bool PairSourceWriter::worth_moving(const std::vector<std::size_t>& computed) const {
+  std::set<int> slots;
+  bool costly = false;
+  for (std::size_t s : computed) {
     const plan::Instruction& in = prepared_.block_code[steps_[s].code_index];
     costly = costly || is_costly(in.op);
     if (in.op == OpCode::LoadFieldJ) slots.insert(load_slot(in));
-    for (const Operand& used : steps_[s].operands) {
+    for (const Operand& used : steps_[s].operands)
       if (used.value < 0) slots.insert(used.slot);
-      else pending.push_back(producer(used.value));
-    }
   }
   return costly || slots.size() >= 2;
 }
